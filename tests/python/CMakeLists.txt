@@ -1,0 +1,31 @@
+# fmpy checks of the packaged FMU (pytest, run from the project's .venv that
+# tools/setup.sh creates from requirements.txt).
+#
+# ctest does not build, so a fixture test first brings the FMU and the C master
+# up to date (a no-op after tools/setup.sh); the pytest run requires it.
+set(FC_PYTHON ${PROJECT_SOURCE_DIR}/.venv/bin/python)
+
+if(TARGET foilcat)
+  set(FC_MASTER_PATH $<TARGET_FILE:foilcat>)
+else()
+  set(FC_MASTER_PATH ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/foilcat)
+endif()
+
+set(_fc_py_targets)
+foreach(t fmu_package foilcat)
+  if(TARGET ${t})
+    list(APPEND _fc_py_targets ${t})
+  endif()
+endforeach()
+if(_fc_py_targets)
+  add_test(NAME python_build_fmu
+           COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target ${_fc_py_targets})
+  set_tests_properties(python_build_fmu PROPERTIES FIXTURES_SETUP fc_fmu_built)
+endif()
+
+add_test(NAME python_fmpy
+         COMMAND ${FC_PYTHON} -m pytest ${CMAKE_CURRENT_SOURCE_DIR} -q -p no:cacheprovider)
+set_tests_properties(python_fmpy PROPERTIES
+  ENVIRONMENT "FOILCAT_FMU=${FC_FMU_PATH};FOILCAT_MASTER=${FC_MASTER_PATH};PYTHONDONTWRITEBYTECODE=1"
+  FIXTURES_REQUIRED fc_fmu_built
+  TIMEOUT 600)
