@@ -1,0 +1,19 @@
+# variables.def -> fc_mdgen -> modelDescription.xml (GUID from its content)
+# and fc_guid.h for the FMU.
+add_executable(fc_mdgen mdgen.c)
+target_link_libraries(fc_mdgen PRIVATE LibXml2::LibXml2 m)
+set_target_properties(fc_mdgen PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+
+set(FC_MD_RAW ${CMAKE_CURRENT_BINARY_DIR}/modelDescription.raw.xml)
+set(FC_MD_XML ${CMAKE_CURRENT_BINARY_DIR}/modelDescription.xml CACHE INTERNAL "")
+set(FC_GUID_DIR ${CMAKE_CURRENT_BINARY_DIR}/include CACHE INTERNAL "")
+add_custom_command(
+  OUTPUT ${FC_MD_XML} ${FC_GUID_DIR}/fc_guid.h
+  COMMAND fc_mdgen ${FC_MD_RAW} ${PROJECT_VERSION}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${FC_GUID_DIR}
+  COMMAND ${CMAKE_COMMAND} -DIN=${FC_MD_RAW} -DOUT=${FC_MD_XML} -DHEADER=${FC_GUID_DIR}/fc_guid.h
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/guid.cmake
+  DEPENDS fc_mdgen ${CMAKE_CURRENT_SOURCE_DIR}/variables.def ${CMAKE_CURRENT_SOURCE_DIR}/guid.cmake
+  COMMENT "Generating modelDescription.xml"
+  VERBATIM)
+add_custom_target(model_description DEPENDS ${FC_MD_XML} ${FC_GUID_DIR}/fc_guid.h)

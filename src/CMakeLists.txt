@@ -1,0 +1,17 @@
+# The model library: knows nothing of FMI. Static and position-independent,
+# linked into the FMU (hidden there) and into the unit tests.
+add_library(foilcat_model STATIC
+  config.c
+  controllers.c
+  damping.c
+  frames.c
+  gravity.c
+  hydrostatics.c
+  integrator.c
+  log.c
+  mass.c
+  model.c
+  propulsion.c
+  rigidbody.c)
+target_include_directories(foilcat_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(foilcat_model PUBLIC LibXml2::LibXml2 fc_sundials m)

@@ -1,0 +1,326 @@
+/* foilcat: the yacht configuration (resources/yacht.xml), read with libxml2.
+ *
+ * The file is a tree of groups whose leaves each hold one value with a `unit`
+ * attribute. Every leaf of the schema below is required; an unknown element,
+ * a duplicate, a missing or wrong unit, a malformed number or a value out of
+ * range is an error naming the file, the line and the element. */
+#include <errno.h>
+#include <stddef.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <libxml/parser.h>
+#include <libxml/tree.h>
+
+#include "fc_internal.h"
+
+#define DEG (3.14159265358979323846 / 180.0)
+
+typedef enum { LEAF_NUMBER, LEAF_BOOLEAN } LeafKind;
+
+typedef struct {
+    const char *path;  /* below the root <yacht>, '/'-separated */
+    LeafKind kind;
+    const char *unit;  /* canonical unit of the value stored */
+    double min, max;   /* accepted range, in the canonical unit */
+    size_t offset;     /* into fc_Config: a double, or a bool for LEAF_BOOLEAN */
+} Leaf;
+
+#define NUM(path, unit, lo, hi, member) {path, LEAF_NUMBER, unit, lo, hi, offsetof(fc_Config, member)}
+#define BOOL(path, member) {path, LEAF_BOOLEAN, NULL, 0, 0, offsetof(fc_Config, member)}
+#define COMPONENT(name, id)                                                                    \
+    NUM(name "/mass", "kg", 0.0, 1e6, component[id].mass),                                   \
+    NUM(name "/x", "m", -100.0, 100.0, component[id].cg[0]),                                 \
+    NUM(name "/y", "m", -100.0, 100.0, component[id].cg[1]),                                 \
+    NUM(name "/z", "m", -100.0, 100.0, component[id].cg[2]),                                 \
+    NUM(name "/Ixx", "kg.m2", 0.0, 1e9, component[id].inertia[0]),                           \
+    NUM(name "/Iyy", "kg.m2", 0.0, 1e9, component[id].inertia[1]),                           \
+    NUM(name "/Izz", "kg.m2", 0.0, 1e9, component[id].inertia[2]),                           \
+    NUM(name "/Ixz", "kg.m2", -1e9, 1e9, component[id].inertia[3])
+#define ACTUATOR(name, id)                                                                     \
+    NUM("actuators/" name "/min", "rad", -1.5707963267948966, 0.0, actuator[id].min),        \
+    NUM("actuators/" name "/max", "rad", 0.0, 1.5707963267948966, actuator[id].max),         \
+    NUM("actuators/" name "/rate", "rad/s", 1e-3, 100.0, actuator[id].rate),                 \
+    NUM("actuators/" name "/timeConstant", "s", 1e-4, 10.0, actuator[id].timeConstant)
+#define GAINS(name, unit, member)                                                              \
+    NUM("controllers/" name "/gain", unit, 0.0, 1e4, member.gain),                           \
+    NUM("controllers/" name "/derivativeTime", "s", 0.0, 100.0, member.derivativeTime)
+
+static const Leaf SCHEMA[] = {
+    NUM("environment/waterDensity", "kg/m3", 900.0, 1100.0, env.waterDensity),
+    NUM("environment/airDensity", "kg/m3", 0.5, 2.0, env.airDensity),
+    NUM("environment/gravity", "m/s2", 9.0, 10.5, env.gravity),
+    NUM("dimensions/length", "m", 1.0, 100.0, length),
+    NUM("dimensions/width", "m", 0.1, 100.0, width),
+    NUM("dimensions/draft", "m", 0.01, 10.0, draft),
+    NUM("dimensions/wettedSurface", "m2", 0.01, 10000.0, wettedSurfaceRest),
+    COMPONENT("hull", FC_COMPONENT_HULL),
+    COMPONENT("wing", FC_COMPONENT_WING),
+    COMPONENT("crew", FC_COMPONENT_CREW),
+    BOOL("addedMass/enabled", addedMassEnabled),
+    NUM("addedMass/surge", "kg", 0.0, 1e7, addedMass[0]),
+    NUM("addedMass/sway", "kg", 0.0, 1e7, addedMass[1]),
+    NUM("addedMass/heave", "kg", 0.0, 1e7, addedMass[2]),
+    NUM("addedMass/roll", "kg.m2", 0.0, 1e9, addedMass[3]),
+    NUM("addedMass/pitch", "kg.m2", 0.0, 1e9, addedMass[4]),
+    NUM("addedMass/yaw", "kg.m2", 0.0, 1e9, addedMass[5]),
+    NUM("hydrostatics/heaveStiffness", "N/m", 1.0, 1e10, linear.heave),
+    NUM("hydrostatics/rollStiffness", "N.m/rad", 1.0, 1e12, linear.roll),
+    NUM("hydrostatics/pitchStiffness", "N.m/rad", 1.0, 1e12, linear.pitch),
+    NUM("hydrostatics/heavePitchCoupling", "N/rad", -1e11, 1e11, linear.heavePitch),
+    NUM("hydrostatics/equilibriumPitch", "rad", -0.2, 0.2, linear.equilibriumPitch),
+    NUM("damping/heaveRatio", "1", 0.0, 10.0, damping.ratio[0]),
+    NUM("damping/rollRatio", "1", 0.0, 10.0, damping.ratio[1]),
+    NUM("damping/pitchRatio", "1", 0.0, 10.0, damping.ratio[2]),
+    NUM("damping/heaveQuadratic", "N.s2/m2", 0.0, 1e9, damping.quadratic[0]),
+    NUM("damping/rollQuadratic", "N.m.s2/rad2", 0.0, 1e12, damping.quadratic[1]),
+    NUM("damping/pitchQuadratic", "N.m.s2/rad2", 0.0, 1e12, damping.quadratic[2]),
+    BOOL("damping/wettedWeighting", damping.wettedWeighting),
+    ACTUATOR("rudder", FC_ACT_RUDDER),
+    ACTUATOR("rake", FC_ACT_RAKE),
+    ACTUATOR("tfoil", FC_ACT_TFOIL),
+    ACTUATOR("wing", FC_ACT_WING),
+    GAINS("heading", "rad/rad", heading),
+    GAINS("rideHeight", "rad/m", rideHeight),
+    GAINS("pitch", "rad/rad", pitch),
+    NUM("propulsion/speedTimeConstant", "s", 1e-3, 1000.0, speedTimeConstant),
+};
+#define NLEAF (sizeof SCHEMA / sizeof SCHEMA[0])
+
+/* Other spellings of a unit: value in `unit` times factor = value in `canonical`. */
+typedef struct {
+    const char *canonical, *unit;
+    double factor;
+} UnitAlias;
+
+static const UnitAlias ALIASES[] = {
+    {"rad", "deg", DEG},
+    {"rad/s", "deg/s", DEG},
+    {"rad/rad", "deg/deg", 1.0},
+    {"kg.m2", "t.m2", 1000.0},
+    {"kg", "t", 1000.0},
+};
+
+typedef struct {
+    const char *file;
+    char *err;
+    size_t errSize;
+    bool seen[NLEAF];
+    fc_Config *cfg;
+} LoadCtx;
+
+static const Leaf *findLeaf(const char *path, size_t *index)
+{
+    for (size_t i = 0; i < NLEAF; i++)
+        if (strcmp(SCHEMA[i].path, path) == 0) {
+            *index = i;
+            return &SCHEMA[i];
+        }
+    return NULL;
+}
+
+/* true if some leaf lives below `path` (so that path names a group) */
+static bool isGroup(const char *path)
+{
+    size_t n = strlen(path);
+    for (size_t i = 0; i < NLEAF; i++)
+        if (strncmp(SCHEMA[i].path, path, n) == 0 && SCHEMA[i].path[n] == '/') return true;
+    return false;
+}
+
+static bool hasElementChildren(xmlNode *node)
+{
+    for (xmlNode *c = node->children; c; c = c->next)
+        if (c->type == XML_ELEMENT_NODE) return true;
+    return false;
+}
+
+static bool parseLeaf(LoadCtx *ctx, xmlNode *node, const Leaf *leaf)
+{
+    long line = xmlGetLineNo(node);
+    xmlChar *text = xmlNodeGetContent(node);
+    xmlChar *unit = xmlGetProp(node, (const xmlChar *)"unit");
+    bool ok = false;
+    const char *s = text ? (const char *)text : "";
+    while (*s == ' ' || *s == '\t' || *s == '\n' || *s == '\r') s++;
+    char value[128];
+    size_t len = strlen(s);
+    while (len > 0 && (s[len - 1] == ' ' || s[len - 1] == '\t' || s[len - 1] == '\n' || s[len - 1] == '\r'))
+        len--;
+    if (len >= sizeof value) len = sizeof value - 1;
+    memcpy(value, s, len);
+    value[len] = '\0';
+
+    if (leaf->kind == LEAF_BOOLEAN) {
+        bool b;
+        if (strcmp(value, "true") == 0)
+            b = true;
+        else if (strcmp(value, "false") == 0)
+            b = false;
+        else {
+            fc_SetError(ctx->err, ctx->errSize, "%s:%ld: element <%s>: '%s' is not true or false", ctx->file, line,
+                        leaf->path, value);
+            goto done;
+        }
+        *(bool *)((char *)ctx->cfg + leaf->offset) = b;
+        ok = true;
+        goto done;
+    }
+
+    double factor = 0.0;
+    if (!unit) {
+        fc_SetError(ctx->err, ctx->errSize, "%s:%ld: element <%s> has no unit attribute (expected unit=\"%s\")",
+                    ctx->file, line, leaf->path, leaf->unit);
+        goto done;
+    }
+    if (strcmp((const char *)unit, leaf->unit) == 0) factor = 1.0;
+    for (size_t i = 0; factor == 0.0 && i < sizeof ALIASES / sizeof ALIASES[0]; i++)
+        if (strcmp(ALIASES[i].canonical, leaf->unit) == 0 && strcmp(ALIASES[i].unit, (const char *)unit) == 0)
+            factor = ALIASES[i].factor;
+    if (factor == 0.0) {
+        fc_SetError(ctx->err, ctx->errSize, "%s:%ld: element <%s> has unit \"%s\", expected \"%s\"", ctx->file,
+                    line, leaf->path, (const char *)unit, leaf->unit);
+        goto done;
+    }
+    char *end = NULL;
+    errno = 0;
+    double v = strtod(value, &end);
+    if (value[0] == '\0' || *end != '\0' || errno == ERANGE || !isfinite(v)) {
+        fc_SetError(ctx->err, ctx->errSize, "%s:%ld: element <%s>: '%s' is not a finite number", ctx->file, line,
+                    leaf->path, value);
+        goto done;
+    }
+    v *= factor;
+    if (v < leaf->min || v > leaf->max) {
+        fc_SetError(ctx->err, ctx->errSize, "%s:%ld: element <%s>: %g %s is outside [%g, %g] %s", ctx->file, line,
+                    leaf->path, v, leaf->unit, leaf->min, leaf->max, leaf->unit);
+        goto done;
+    }
+    *(double *)((char *)ctx->cfg + leaf->offset) = v;
+    ok = true;
+done:
+    xmlFree(unit);
+    xmlFree(text);
+    return ok;
+}
+
+static bool walk(LoadCtx *ctx, xmlNode *parent, const char *prefix)
+{
+    for (xmlNode *node = parent->children; node; node = node->next) {
+        if (node->type == XML_TEXT_NODE) {
+            if (!xmlIsBlankNode(node)) {
+                fc_SetError(ctx->err, ctx->errSize, "%s:%ld: unexpected text inside <%s>", ctx->file,
+                            (long)xmlGetLineNo(node), prefix[0] ? prefix : "yacht");
+                return false;
+            }
+            continue;
+        }
+        if (node->type != XML_ELEMENT_NODE) continue; /* comments */
+        char path[256];
+        int n = snprintf(path, sizeof path, "%s%s%s", prefix, prefix[0] ? "/" : "", (const char *)node->name);
+        if (n < 0 || (size_t)n >= sizeof path) {
+            fc_SetError(ctx->err, ctx->errSize, "%s:%ld: element path too long", ctx->file, (long)xmlGetLineNo(node));
+            return false;
+        }
+        size_t index = 0;
+        const Leaf *leaf = findLeaf(path, &index);
+        if (leaf && !hasElementChildren(node)) {
+            if (ctx->seen[index]) {
+                fc_SetError(ctx->err, ctx->errSize, "%s:%ld: element <%s> appears twice", ctx->file,
+                            (long)xmlGetLineNo(node), path);
+                return false;
+            }
+            ctx->seen[index] = true;
+            if (!parseLeaf(ctx, node, leaf)) return false;
+        } else if (!leaf && isGroup(path)) {
+            if (!walk(ctx, node, path)) return false;
+        } else {
+            fc_SetError(ctx->err, ctx->errSize, "%s:%ld: unknown element <%s>", ctx->file, (long)xmlGetLineNo(node),
+                        path);
+            return false;
+        }
+    }
+    return true;
+}
+
+fc_Status fc_ConfigLoad(const char *path, fc_Config *out, char *err, size_t errSize)
+{
+    if (!path || !path[0]) {
+        fc_SetError(err, errSize, "no configuration file given");
+        return FC_ERROR;
+    }
+    fc_Config *cfg = calloc(1, sizeof *cfg);
+    LoadCtx *ctx = calloc(1, sizeof *ctx);
+    xmlParserCtxtPtr parser = xmlNewParserCtxt();
+    xmlDocPtr doc = NULL;
+    fc_Status status = FC_ERROR;
+    if (!cfg || !ctx || !parser) {
+        fc_SetError(err, errSize, "%s: out of memory", path);
+        goto done;
+    }
+    ctx->file = path;
+    ctx->err = err;
+    ctx->errSize = errSize;
+    ctx->cfg = cfg;
+
+    /* no network, no entity expansion, and errors kept in the context instead
+     * of printed: the FMU must not write to the importer's stderr */
+    doc = xmlCtxtReadFile(parser, path, NULL, XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING);
+    if (!doc) {
+        const xmlError *e = xmlCtxtGetLastError(parser);
+        if (e && e->message) {
+            char msg[512];
+            snprintf(msg, sizeof msg, "%s", e->message);
+            size_t l = strlen(msg);
+            while (l > 0 && (msg[l - 1] == '\n' || msg[l - 1] == ' ')) msg[--l] = '\0';
+            fc_SetError(err, errSize, "%s:%d: cannot read the configuration: %s", path, e->line, msg);
+        } else {
+            fc_SetError(err, errSize, "%s: cannot read the configuration", path);
+        }
+        goto done;
+    }
+    xmlNode *root = xmlDocGetRootElement(doc);
+    if (!root || strcmp((const char *)root->name, "yacht") != 0) {
+        fc_SetError(err, errSize, "%s:%ld: the root element must be <yacht>", path, root ? (long)xmlGetLineNo(root) : 1L);
+        goto done;
+    }
+    if (!walk(ctx, root, "")) goto done;
+    for (size_t i = 0; i < NLEAF; i++)
+        if (!ctx->seen[i]) {
+            fc_SetError(err, errSize, "%s:%ld: element <%s> is missing", path, (long)xmlGetLineNo(root),
+                        SCHEMA[i].path);
+            goto done;
+        }
+    snprintf(cfg->source, sizeof cfg->source, "%s", path);
+    if (fc_ConfigValidate(cfg, err, errSize) != FC_OK) goto done;
+    *out = *cfg;
+    status = FC_OK;
+done:
+    if (doc) xmlFreeDoc(doc);
+    if (parser) xmlFreeParserCtxt(parser);
+    free(ctx);
+    free(cfg);
+    return status;
+}
+
+fc_Status fc_ConfigValidate(const fc_Config *cfg, char *err, size_t errSize)
+{
+    const char *file = cfg->source[0] ? cfg->source : "configuration";
+    fc_MassProperties mp = fc_MassCompose(cfg->component, FC_COMPONENT_COUNT);
+    if (!(mp.mass > 0.0)) {
+        fc_SetError(err, errSize, "%s: the total mass of hull, wing and crew must be positive", file);
+        return FC_ERROR;
+    }
+    fc_RigidBody rb;
+    double none[6] = {0};
+    if (!fc_RigidBodyInit(&rb, &mp, cfg->addedMassEnabled ? cfg->addedMass : none)) {
+        fc_SetError(err, errSize, "%s: the composite inertia about G is not positive definite", file);
+        return FC_ERROR;
+    }
+    for (int i = 0; i < FC_ACT_COUNT; i++)
+        if (!(cfg->actuator[i].min < cfg->actuator[i].max)) {
+            fc_SetError(err, errSize, "%s: actuator %d: min must be below max", file, i);
+            return FC_ERROR;
+        }
+    return FC_OK;
+}

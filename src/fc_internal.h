@@ -1,0 +1,191 @@
+/* foilcat: internal declarations shared by the model library's files.
+ * Conventions as in foilcat.h: SI units, angles in rad, E z-up, B x-forward
+ * y-port z-up, wrenches (X, Y, Z, K, M, N) about G in B. */
+#ifndef FC_INTERNAL_H
+#define FC_INTERNAL_H
+
+#include <math.h>
+#include <stdarg.h>
+
+#include "foilcat.h"
+
+/* ------------------------------------------------------------ small algebra */
+
+typedef struct {
+    double m[3][3];
+} fc_Mat3;
+
+static inline void fc_Cross(const double a[3], const double b[3], double out[3])
+{
+    double c0 = a[1] * b[2] - a[2] * b[1];
+    double c1 = a[2] * b[0] - a[0] * b[2];
+    double c2 = a[0] * b[1] - a[1] * b[0];
+    out[0] = c0;
+    out[1] = c1;
+    out[2] = c2;
+}
+
+static inline double fc_Dot(const double a[3], const double b[3])
+{
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+/* out = A v */
+static inline void fc_MatVec(const fc_Mat3 *A, const double v[3], double out[3])
+{
+    double o[3];
+    for (int i = 0; i < 3; i++) o[i] = A->m[i][0] * v[0] + A->m[i][1] * v[1] + A->m[i][2] * v[2];
+    out[0] = o[0];
+    out[1] = o[1];
+    out[2] = o[2];
+}
+
+/* out = A^T v */
+static inline void fc_MatTVec(const fc_Mat3 *A, const double v[3], double out[3])
+{
+    double o[3];
+    for (int i = 0; i < 3; i++) o[i] = A->m[0][i] * v[0] + A->m[1][i] * v[1] + A->m[2][i] * v[2];
+    out[0] = o[0];
+    out[1] = o[1];
+    out[2] = o[2];
+}
+
+static inline void fc_WrenchAdd(fc_Wrench *acc, const fc_Wrench *w)
+{
+    for (int i = 0; i < 6; i++) acc->f[i] += w->f[i];
+}
+
+/* ------------------------------------------------------------------ frames */
+
+/* R_EB = Rz(psi) Ry(theta) Rx(phi) (H 7): v_E = R_EB v_B. */
+fc_Mat3 fc_RotationEB(double phi, double theta, double psi);
+
+/* Euler-rate matrix T: (phi_dot, theta_dot, psi_dot) = T(phi, theta) (p, q, r),
+ * the inverse of (H 8-10). Returns false (T untouched) when |cos theta| is too
+ * small for the Z-Y-X parametrisation. */
+bool fc_EulerRateMatrix(double phi, double theta, fc_Mat3 *T);
+
+/* --------------------------------------------------------------- rigid body */
+
+/* The mass matrix M = M_RB (+ M_A) at G: diag(m, m, m) and I_G with -Ixz. */
+typedef struct {
+    double translational[3];  /* m (+ added mass) along x, y, z [kg] */
+    fc_Mat3 rotational;       /* I_G (+ added inertia) [kg m^2] */
+    fc_Mat3 rotationalInverse;
+    double mass;              /* rigid-body mass only [kg] */
+    fc_Mat3 inertia;          /* rigid-body I_G only [kg m^2] */
+    double added[6];          /* diagonal added mass, zero when disabled */
+} fc_RigidBody;
+
+/* Builds the mass matrix; false if I_G (+ M_A) is not positive definite. */
+bool fc_RigidBodyInit(fc_RigidBody *rb, const fc_MassProperties *mp, const double added[6]);
+
+/* nu_dot = M^-1 (tau - C(nu) nu), C = C_RB + C_A (H 1-6). */
+void fc_RigidBodyAcceleration(const fc_RigidBody *rb, const double nu[6], const fc_Wrench *tau,
+                              double nuDot[6]);
+
+/* The surge component of C(nu) nu, used by the prescribed-speed propulsion. */
+double fc_RigidBodyCoriolisSurge(const fc_RigidBody *rb, const double nu[6]);
+
+/* Kinetic energy 1/2 nu^T M nu [J]. */
+double fc_RigidBodyKineticEnergy(const fc_RigidBody *rb, const double nu[6]);
+
+/* ------------------------------------------------------------------ wrenches */
+
+/* What every force model sees: the kinematic state and its rotation. */
+typedef struct {
+    const double *eta; /* x, y, z, phi, theta, psi */
+    const double *nu;  /* u, v, w, p, q, r */
+    fc_Mat3 R;         /* R_EB */
+    double t;
+} fc_Kinematics;
+
+/* Gravity (H 11): R_EB^T (0, 0, -m g) at G. */
+fc_Wrench fc_Gravity(double mass, const fc_Environment *env, const fc_Kinematics *k);
+
+/* Linear hydrostatics (H 12-17 linearised, model.md 3.2): buoyancy equal to
+ * the weight at equilibrium (zEq, thetaEq) plus -C dq, applied as the
+ * generalised force of a potential so that the model conserves energy. */
+fc_Wrench fc_HydrostaticsLinear(const fc_LinearHydrostatics *c, double weight, double zEq,
+                                const fc_Kinematics *k);
+
+/* Potential energy of gravity plus linear hydrostatics relative to the
+ * equilibrium [J]: 1/2 dq^T C dq. */
+double fc_HydrostaticsLinearEnergy(const fc_LinearHydrostatics *c, double zEq, const double eta[6]);
+
+/* Linear + quadratic damping in heave, roll, pitch (H 18); b1 and b2 for
+ * (w, p, q); weight = S_w / S_w0 when weighting is on, else 1. */
+fc_Wrench fc_Damping(const double b1[3], const double b2[3], double weight, const fc_Kinematics *k);
+
+/* Prescribed surge speed (model.md 3.7): the thrust along x_B [N] that holds
+ * u at uTarget, relaxing to it with timeConstant [s]; xOthers is the surge
+ * force of every other wrench. */
+double fc_PrescribedSpeedThrust(const fc_RigidBody *rb, const double nu[6], double xOthers, double uTarget,
+                                double timeConstant);
+
+/* ------------------------------------------------------------ controllers */
+
+/* Saturated command of each actuator from the internal laws (H 30-32) or
+ * the external inputs. */
+typedef struct {
+    bool rudderAutopilot, foilController, tfoilController;
+} fc_ControllerSwitches;
+
+void fc_ActuatorCommands(const fc_Config *cfg, const fc_ControllerSwitches *sw, const fc_Inputs *in,
+                         const double eta[6], const double nu[6], const fc_Mat3 *R,
+                         double command[FC_ACT_COUNT]);
+
+/* Rate of an applied angle a towards a saturated command c (smooth rate
+ * limiter of fc_Actuator). */
+double fc_ActuatorRate(const fc_Actuator *act, double command, double applied);
+
+/* --------------------------------------------------------------- integrators */
+
+/* dy/dt = f(t, y). Returns 0 on success, > 0 for a recoverable failure (the
+ * adaptive solvers retry with a smaller step), < 0 to stop. */
+typedef int fc_RhsFn(double t, const double *y, double *ydot, void *user);
+
+typedef struct fc_Integrator fc_Integrator;
+
+typedef struct {
+    int kind;            /* fc_SolverKind */
+    int n;               /* state size */
+    double maxStep;      /* [s] */
+    double rtol;         /* relative tolerance (adaptive) */
+    const double *atol;  /* n absolute tolerances (adaptive) */
+    fc_RhsFn *rhs;
+    void *user;
+    fc_Logger logger;
+} fc_IntegratorDef;
+
+fc_Integrator *fc_IntegratorCreate(const fc_IntegratorDef *def, char *err, size_t errSize);
+void fc_IntegratorDestroy(fc_Integrator *in);
+
+/* Advances y from t to tEnd in place. `restart` tells an adaptive solver that
+ * the right-hand side or the state changed since its last call, so that it
+ * must re-initialise at (t, y). Returns FC_OK, or FC_DISCARD with y and t
+ * left at their values on entry. */
+fc_Status fc_IntegratorAdvance(fc_Integrator *in, double t, double tEnd, double *y, bool restart);
+
+long fc_IntegratorSteps(const fc_Integrator *in);
+
+/* Kinetic plus potential energy relative to equilibrium of the undamped,
+ * unforced model with linear hydrostatics [J] (for conservation tests). */
+double fc_ModelEnergy(const fc_Model *model);
+
+/* ---------------------------------------------------------------- messages */
+
+void fc_Log(const fc_Logger *logger, fc_LogLevel level, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 3, 4)))
+#endif
+    ;
+
+/* snprintf into err if err is not NULL. */
+void fc_SetError(char *err, size_t errSize, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 3, 4)))
+#endif
+    ;
+
+#endif

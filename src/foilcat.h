@@ -1,0 +1,294 @@
+/* foilcat: system-based 6-DOF model of a foiling catamaran (B. Horel,
+ * "System-based modelling of a foiling catamaran", Ocean Engineering 171,
+ * 2019). Equation numbers "(H n)" refer to that paper; the specification is
+ * shared/spec/model.md.
+ *
+ * This is the model library's public header. It knows nothing of FMI.
+ *
+ * Units: SI throughout (m, s, kg, N, N.m), angles in rad.
+ * Frames (model.md section 1):
+ *   - earth frame E: origin on the calm free surface, x_E and y_E horizontal,
+ *     z_E up;
+ *   - body frame B: origin at the composite centre of gravity G, x_B forward,
+ *     y_B to port, z_B up;
+ *   - attitude: Z-Y-X Euler angles, R_EB = Rz(psi) Ry(theta) Rx(phi);
+ *     roll phi > 0 port side up, pitch theta > 0 bow down, yaw psi > 0 bow to
+ *     port;
+ *   - rudder angle > 0: trailing edge to port, yaw moment N > 0.
+ * A wrench is (X, Y, Z, K, M, N): force in B and moment about G in B.
+ *
+ * Usage: fill an fc_Config (fc_ConfigDefault + fc_ConfigLoad), an fc_ModelDef
+ * (fc_DefaultModelDef, then change fields) and fc_Inputs (fc_DefaultInputs);
+ * fc_ModelCreate; fc_ModelAdvance in a loop; fc_ModelOutputs; fc_ModelDestroy.
+ * Everything hangs off the fc_Model: instances may run in parallel threads. */
+#ifndef FOILCAT_H
+#define FOILCAT_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* ---------------------------------------------------------------- status */
+
+typedef enum {
+    FC_OK = 0,
+    FC_DISCARD, /* the step failed for physical reasons: solver failure,
+                   non-finite state, pitch near 90 deg; the state is kept at
+                   the last successful time */
+    FC_ERROR    /* bad input or configuration: nothing was changed */
+} fc_Status;
+
+typedef enum { FC_LOG_DEBUG, FC_LOG_INFO, FC_LOG_WARNING, FC_LOG_ERROR } fc_LogLevel;
+
+/* Message sink. `ctx` is the user's pointer; `msg` is a complete sentence. */
+typedef void fc_LogFn(void *ctx, fc_LogLevel level, const char *msg);
+
+typedef struct {
+    fc_LogFn *fn; /* NULL: messages are dropped */
+    void *ctx;
+} fc_Logger;
+
+/* Longest message the library produces, terminator included. */
+#define FC_MESSAGE_MAX 1024
+
+/* --------------------------------------------------------------- wrenches */
+
+typedef struct {
+    double f[6]; /* X, Y, Z [N] in B; K, M, N [N.m] about G in B */
+} fc_Wrench;
+
+typedef enum {
+    FC_WRENCH_GRAVITY,
+    FC_WRENCH_HYDROSTATIC,
+    FC_WRENCH_FROUDEKRYLOV,
+    FC_WRENCH_DAMPING,
+    FC_WRENCH_HULL,
+    FC_WRENCH_RUDDERS,
+    FC_WRENCH_FOILS,
+    FC_WRENCH_SAIL,
+    FC_WRENCH_TOTAL, /* sum of the above plus the propulsion thrust */
+    FC_WRENCH_COUNT
+} fc_WrenchId;
+
+/* ---------------------------------------------------------- configuration */
+
+/* One rigid component: a mass at a point with its inertia about its own CoG.
+ * Position in the yacht frame Y: x from the transom forward, y from the
+ * centreplane to port, z from the calm waterline at rest up [m]. */
+typedef struct {
+    double mass;       /* [kg] */
+    double cg[3];      /* [m], yacht frame */
+    double inertia[4]; /* Ixx, Iyy, Izz, Ixz about the component's CoG [kg m^2];
+                          Ixz = integral of x z dm (enters I_G as -Ixz) */
+} fc_MassComponent;
+
+typedef enum { FC_COMPONENT_HULL, FC_COMPONENT_WING, FC_COMPONENT_CREW, FC_COMPONENT_COUNT } fc_ComponentId;
+
+/* Saturation and rate limit of one actuator (model.md 3.6, [ext]). The
+ * applied angle a follows its saturated command c with
+ * da/dt = rate tanh((c - a) / (rate T)): a smooth rate limiter, linear with
+ * time constant T for small errors. */
+typedef struct {
+    double min, max;     /* [rad] */
+    double rate;         /* [rad/s], > 0 */
+    double timeConstant; /* T [s], > 0 */
+} fc_Actuator;
+
+typedef enum { FC_ACT_RUDDER, FC_ACT_RAKE, FC_ACT_TFOIL, FC_ACT_WING, FC_ACT_COUNT } fc_ActuatorId;
+
+/* A PD law u = -K (x - x_c) - K T_D x_dot (H 30-32). */
+typedef struct {
+    double gain;           /* K [rad per unit of x] */
+    double derivativeTime; /* T_D [s] */
+} fc_PDGains;
+
+typedef struct {
+    double waterDensity; /* rho [kg/m^3] */
+    double airDensity;   /* rho_air [kg/m^3] */
+    double gravity;      /* g [m/s^2] */
+} fc_Environment;
+
+/* Linear hydrostatics about static equilibrium (model.md 3.2): generalised
+ * restoring forces Q = -C dq on q = (z, phi, theta), with the coupling
+ * C_z_theta = C_theta_z. */
+typedef struct {
+    double heave;              /* C33 [N/m] */
+    double roll;               /* C44 [N.m/rad] */
+    double pitch;              /* C55 [N.m/rad] */
+    double heavePitch;         /* C35 [N/rad] */
+    double equilibriumPitch;   /* theta at equilibrium [rad] */
+} fc_LinearHydrostatics;
+
+/* Damping (H 18): B1 = 2 zeta sqrt(C_ii M_ii) and a quadratic coefficient. */
+typedef struct {
+    double ratio[3];     /* zeta heave, roll, pitch [-] */
+    double quadratic[3]; /* B2 heave [N s^2/m^2], roll, pitch [N.m s^2/rad^2] */
+    bool wettedWeighting; /* [ext] scale by S_w/S_w0 */
+} fc_Damping;
+
+typedef struct {
+    char source[512]; /* file the configuration came from, for messages */
+    fc_Environment env;
+    double length;     /* LOA [m], the reference length L */
+    double width;      /* overall width [m] */
+    double draft;      /* T [m], also the foiling boundary */
+    double wettedSurfaceRest; /* S_w0 [m^2] at static equilibrium */
+    fc_MassComponent component[FC_COMPONENT_COUNT];
+    bool addedMassEnabled;  /* [ext] */
+    double addedMass[6];    /* diagonal: kg, kg, kg, kg m^2, kg m^2, kg m^2 */
+    fc_LinearHydrostatics linear;
+    fc_Damping damping;
+    fc_Actuator actuator[FC_ACT_COUNT];
+    fc_PDGains heading, rideHeight, pitch; /* (H 30), (H 31), (H 32) */
+    double speedTimeConstant; /* prescribed-speed propulsion [s] */
+} fc_Config;
+
+/* Reads a yacht configuration file (resources/yacht.xml format) into *cfg.
+ * On failure returns FC_ERROR, leaves *cfg untouched and writes a message
+ * naming the file, the line and the element into err. */
+fc_Status fc_ConfigLoad(const char *path, fc_Config *cfg, char *err, size_t errSize);
+
+/* Checks ranges and consistency of a configuration built in code. */
+fc_Status fc_ConfigValidate(const fc_Config *cfg, char *err, size_t errSize);
+
+/* ---------------------------------------------------------- mass properties */
+
+typedef struct {
+    double mass;        /* [kg] */
+    double cg[3];       /* composite G in the yacht frame [m] */
+    double inertia[4];  /* Ixx, Iyy, Izz, Ixz about G [kg m^2] */
+} fc_MassProperties;
+
+/* Composite mass, G and inertia about G of n components (parallel-axis
+ * theorem, model.md 2). */
+fc_MassProperties fc_MassCompose(const fc_MassComponent *components, int n);
+
+/* ------------------------------------------------------------ model */
+
+typedef enum {
+    FC_SOLVER_EULER,
+    FC_SOLVER_RK4,
+    FC_SOLVER_CVODE_BDF,
+    FC_SOLVER_CVODE_ADAMS,
+    FC_SOLVER_ARKODE_ERK,
+    FC_SOLVER_COUNT
+} fc_SolverKind;
+
+typedef enum {
+    FC_PROPULSION_NONE,
+    FC_PROPULSION_PRESCRIBED_SPEED,
+    FC_PROPULSION_CONSTANT_THRUST,
+    FC_PROPULSION_SAIL
+} fc_PropulsionMode;
+
+typedef enum { FC_FOILS_NONE, FC_FOILS_L, FC_FOILS_V } fc_FoilKind;
+typedef enum { FC_HYDROSTATICS_LINEAR, FC_HYDROSTATICS_NONLINEAR } fc_HydrostaticsKind;
+
+/* Parameters fixed for a run. Get the defaults with fc_DefaultModelDef. */
+typedef struct {
+    int foils;              /* fc_FoilKind */
+    int hydrostatics;       /* fc_HydrostaticsKind */
+    int solver;             /* fc_SolverKind */
+    double maxStep;         /* fixed step, or largest adaptive step [s] */
+    double tolerance;       /* relative tolerance of the adaptive solvers */
+    bool rudderAutopilot;   /* (H 30) */
+    bool foilController;    /* (H 31) */
+    bool tfoilController;   /* (H 32) */
+    bool wingController;
+    int propulsionMode;     /* fc_PropulsionMode */
+    double initialSpeed;    /* u at t0 [m/s] */
+    double initialHeading;  /* psi at t0 [rad] */
+    double initialHeave;    /* offset of z from equilibrium [m] */
+    double initialRoll;     /* offset of phi [rad] */
+    double initialPitch;    /* offset of theta [rad] */
+    double wavesHeight;     /* [m], 0 = calm */
+    double wavesLength;     /* [m] */
+    double wavesDirection;  /* direction of travel [rad] */
+    double wavesPhase;      /* [rad] */
+    fc_Logger logger;
+} fc_ModelDef;
+
+fc_ModelDef fc_DefaultModelDef(void);
+
+/* Inputs, held constant over a call of fc_ModelAdvance. */
+typedef struct {
+    double rudderCommand;    /* [rad] */
+    double rakeCommand;      /* [rad] */
+    double tfoilCommand;     /* [rad] */
+    double wingCommand;      /* [rad] */
+    double windSpeed;        /* TWS at 10 m [m/s] */
+    double windDirection;    /* from [rad] */
+    double headingTarget;    /* psi_c [rad] */
+    double rideHeightTarget; /* z_c of G [m] */
+    double trimTarget;       /* theta_c [rad] */
+    double speedTarget;      /* [m/s] */
+} fc_Inputs;
+
+fc_Inputs fc_DefaultInputs(void);
+
+typedef struct {
+    double eta[6];  /* x, y, z [m]; phi, theta, psi [rad] */
+    double nu[6];   /* u, v, w [m/s]; p, q, r [rad/s] */
+    double speed;   /* horizontal speed over ground [m/s] */
+    double drift;   /* atan2(v, u) [rad] */
+    double rudder, rake, tfoil, wing; /* applied actuator angles [rad] */
+    double wettedSurface;      /* [m^2] */
+    double wettedSurfaceRatio; /* S_w / S_w0 */
+    double thrust;             /* [N] */
+    double apparentWindSpeed;  /* [m/s] */
+    double apparentWindAngle;  /* [rad] */
+    fc_Wrench wrench[FC_WRENCH_COUNT];
+    long rhsCount;  /* right-hand-side evaluations since creation */
+    long stepCount; /* internal solver steps since creation */
+} fc_Outputs;
+
+typedef struct fc_Model fc_Model;
+
+/* Builds a model at t0 in static equilibrium plus the initial offsets of def.
+ * Returns NULL with a message in err on a bad configuration or parameter. */
+fc_Model *fc_ModelCreate(const fc_Config *cfg, const fc_ModelDef *def, const fc_Inputs *in,
+                         double t0, char *err, size_t errSize);
+void fc_ModelDestroy(fc_Model *model);
+
+/* New inputs for the next advance. An adaptive solver re-initialises only when
+ * a value differs from the one it integrated with. */
+void fc_ModelSetInputs(fc_Model *model, const fc_Inputs *in);
+
+/* Integrates from the model's time to tEnd > time. On FC_DISCARD the model
+ * stays at the last successful time (fc_ModelTime) and the reason is logged. */
+fc_Status fc_ModelAdvance(fc_Model *model, double tEnd);
+
+double fc_ModelTime(const fc_Model *model);
+void fc_ModelOutputs(const fc_Model *model, fc_Outputs *out);
+
+/* ----------------------------------------------------- state snapshots */
+
+#define FC_NSTATE 16 /* eta (6), nu (6), applied rudder, rake, T-foil, wing */
+
+/* Everything that evolves during a run: plain data, no pointers. */
+typedef struct {
+    double time;
+    double y[FC_NSTATE];
+    fc_Inputs inputs;
+    int thrustFrozen;
+    double frozenThrust;
+    long rhsCount, stepCount;
+} fc_ModelState;
+
+void fc_ModelGetState(const fc_Model *model, fc_ModelState *state);
+/* Restores a snapshot; the adaptive solver re-initialises at the next advance.
+ * FC_ERROR (nothing changed) for a non-finite snapshot. */
+fc_Status fc_ModelSetState(fc_Model *model, const fc_ModelState *state);
+/* Makes the adaptive solver re-initialise at the next advance, so that a run
+ * continued from here and one restored from a snapshot taken here agree bit
+ * for bit. */
+void fc_ModelRestartSolver(fc_Model *model);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

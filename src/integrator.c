@@ -1,0 +1,267 @@
+/* foilcat: one integrator interface over explicit Euler, fixed-step RK4
+ * (the paper's schemes), SUNDIALS CVODE (BDF, Adams) and ARKODE explicit
+ * adaptive RK [ext] (model.md 4). The adaptive solvers keep their history
+ * between calls and re-initialise only when told that the right-hand side or
+ * the state changed from outside (re-initialising at every communication
+ * step costs about 7x). */
+#include <stdlib.h>
+#include <string.h>
+
+#include <arkode/arkode_erkstep.h>
+#include <cvode/cvode.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+#include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
+
+#include "fc_internal.h"
+
+#define FC_MAX_INTERNAL_STEPS 200000L
+
+struct fc_Integrator {
+    fc_IntegratorDef def;
+    double *work;       /* fixed-step stages: 5 n doubles */
+    long fixedSteps;    /* fixed-step count */
+    long stepsBase;     /* adaptive steps before the last re-initialisation */
+    bool initialised;   /* the adaptive solver holds a valid history */
+    SUNContext ctx;     /* created first, freed last */
+    N_Vector y, atol;
+    SUNMatrix A;
+    SUNLinearSolver LS;
+    SUNNonlinearSolver NLS;
+    void *mem;          /* CVODE or ERKStep memory */
+};
+
+static bool isAdaptive(int kind)
+{
+    return kind == FC_SOLVER_CVODE_BDF || kind == FC_SOLVER_CVODE_ADAMS || kind == FC_SOLVER_ARKODE_ERK;
+}
+
+static int sunRhs(sunrealtype t, N_Vector y, N_Vector ydot, void *user)
+{
+    fc_Integrator *in = user;
+    return in->def.rhs(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot), in->def.user);
+}
+
+/* SUNDIALS reports through here, never to stderr. */
+static void sunErrHandler(int code, const char *module, const char *function, char *msg, void *user)
+{
+    fc_Integrator *in = user;
+    fc_Log(&in->def.logger, code < 0 ? FC_LOG_WARNING : FC_LOG_DEBUG, "%s %s: %s", module, function, msg);
+}
+
+void fc_IntegratorDestroy(fc_Integrator *in)
+{
+    if (!in) return;
+    /* reverse order of creation */
+    if (in->mem) {
+        if (in->def.kind == FC_SOLVER_ARKODE_ERK)
+            ERKStepFree(&in->mem);
+        else
+            CVodeFree(&in->mem);
+    }
+    if (in->NLS) SUNNonlinSolFree(in->NLS);
+    if (in->LS) SUNLinSolFree(in->LS);
+    if (in->A) SUNMatDestroy(in->A);
+    if (in->atol) N_VDestroy(in->atol);
+    if (in->y) N_VDestroy(in->y);
+    if (in->ctx) SUNContext_Free(&in->ctx);
+    free(in->work);
+    free(in);
+}
+
+#define CHECK_SUN(call, what)                                                                  \
+    do {                                                                                       \
+        int flag_ = (call);                                                                    \
+        if (flag_ < 0) {                                                                       \
+            fc_SetError(err, errSize, "solver set-up failed: %s returned %d", what, flag_);   \
+            goto fail;                                                                         \
+        }                                                                                      \
+    } while (0)
+
+#define CHECK_PTR(ptr, what)                                                                   \
+    do {                                                                                       \
+        if (!(ptr)) {                                                                          \
+            fc_SetError(err, errSize, "solver set-up failed: %s returned NULL", what);       \
+            goto fail;                                                                         \
+        }                                                                                      \
+    } while (0)
+
+fc_Integrator *fc_IntegratorCreate(const fc_IntegratorDef *def, char *err, size_t errSize)
+{
+    if (def->kind < 0 || def->kind >= FC_SOLVER_COUNT) {
+        fc_SetError(err, errSize, "solver %d is not one of 0 euler, 1 rk4, 2 cvode-bdf, 3 cvode-adams, 4 arkode-erk",
+                    def->kind);
+        return NULL;
+    }
+    if (!(def->maxStep > 0.0) || !(def->rtol > 0.0) || def->n <= 0 || !def->rhs) {
+        fc_SetError(err, errSize, "solver set-up failed: maxStep %g and tolerance %g must be positive",
+                    def->maxStep, def->rtol);
+        return NULL;
+    }
+    fc_Integrator *in = calloc(1, sizeof *in);
+    if (!in) {
+        fc_SetError(err, errSize, "out of memory creating the integrator");
+        return NULL;
+    }
+    in->def = *def;
+    in->def.atol = NULL;
+    if (!isAdaptive(def->kind)) {
+        in->work = calloc((size_t)def->n * 5, sizeof(double));
+        CHECK_PTR(in->work, "calloc");
+        return in;
+    }
+
+    CHECK_SUN(SUNContext_Create(NULL, &in->ctx), "SUNContext_Create");
+    in->y = N_VNew_Serial(def->n, in->ctx);
+    CHECK_PTR(in->y, "N_VNew_Serial");
+    in->atol = N_VNew_Serial(def->n, in->ctx);
+    CHECK_PTR(in->atol, "N_VNew_Serial");
+    double *a = N_VGetArrayPointer(in->atol);
+    for (int i = 0; i < def->n; i++) a[i] = def->atol ? def->atol[i] : def->rtol;
+    N_VConst(0.0, in->y);
+
+    if (def->kind == FC_SOLVER_ARKODE_ERK) {
+        in->mem = ERKStepCreate(sunRhs, 0.0, in->y, in->ctx);
+        CHECK_PTR(in->mem, "ERKStepCreate");
+        CHECK_SUN(ERKStepSetErrHandlerFn(in->mem, sunErrHandler, in), "ERKStepSetErrHandlerFn");
+        CHECK_SUN(ERKStepSetUserData(in->mem, in), "ERKStepSetUserData");
+        CHECK_SUN(ERKStepSVtolerances(in->mem, def->rtol, in->atol), "ERKStepSVtolerances");
+        CHECK_SUN(ERKStepSetMaxStep(in->mem, def->maxStep), "ERKStepSetMaxStep");
+        CHECK_SUN(ERKStepSetMaxNumSteps(in->mem, FC_MAX_INTERNAL_STEPS), "ERKStepSetMaxNumSteps");
+    } else {
+        in->mem = CVodeCreate(def->kind == FC_SOLVER_CVODE_BDF ? CV_BDF : CV_ADAMS, in->ctx);
+        CHECK_PTR(in->mem, "CVodeCreate");
+        CHECK_SUN(CVodeSetErrHandlerFn(in->mem, sunErrHandler, in), "CVodeSetErrHandlerFn");
+        CHECK_SUN(CVodeInit(in->mem, sunRhs, 0.0, in->y), "CVodeInit");
+        CHECK_SUN(CVodeSetUserData(in->mem, in), "CVodeSetUserData");
+        CHECK_SUN(CVodeSVtolerances(in->mem, def->rtol, in->atol), "CVodeSVtolerances");
+        CHECK_SUN(CVodeSetMaxStep(in->mem, def->maxStep), "CVodeSetMaxStep");
+        CHECK_SUN(CVodeSetMaxNumSteps(in->mem, FC_MAX_INTERNAL_STEPS), "CVodeSetMaxNumSteps");
+        if (def->kind == FC_SOLVER_CVODE_BDF) {
+            /* Newton iteration with a dense difference-quotient Jacobian */
+            in->A = SUNDenseMatrix(def->n, def->n, in->ctx);
+            CHECK_PTR(in->A, "SUNDenseMatrix");
+            in->LS = SUNLinSol_Dense(in->y, in->A, in->ctx);
+            CHECK_PTR(in->LS, "SUNLinSol_Dense");
+            CHECK_SUN(CVodeSetLinearSolver(in->mem, in->LS, in->A), "CVodeSetLinearSolver");
+        } else {
+            /* non-stiff Adams: fixed-point iteration, no Jacobian */
+            in->NLS = SUNNonlinSol_FixedPoint(in->y, 0, in->ctx);
+            CHECK_PTR(in->NLS, "SUNNonlinSol_FixedPoint");
+            CHECK_SUN(CVodeSetNonlinearSolver(in->mem, in->NLS), "CVodeSetNonlinearSolver");
+        }
+    }
+    return in;
+fail:
+    fc_IntegratorDestroy(in);
+    return NULL;
+}
+
+static bool allFinite(const double *y, int n)
+{
+    for (int i = 0; i < n; i++)
+        if (!isfinite(y[i])) return false;
+    return true;
+}
+
+/* Fixed steps h = (tEnd - t) / ceil((tEnd - t) / maxStep), landing exactly on tEnd. */
+static fc_Status advanceFixed(fc_Integrator *in, double t, double tEnd, double *y)
+{
+    const int n = in->def.n;
+    double *k1 = in->work, *k2 = k1 + n, *k3 = k2 + n, *k4 = k3 + n, *y0 = k4 + n;
+    double span = tEnd - t;
+    double ratio = span / in->def.maxStep;
+    long nsub = (long)ceil(ratio - 1e-9 * (ratio > 1.0 ? ratio : 1.0));
+    if (nsub < 1) nsub = 1;
+    double h = span / (double)nsub;
+    memcpy(y0, y, (size_t)n * sizeof(double));
+
+    for (long s = 0; s < nsub; s++) {
+        double ts = t + (double)s * h;
+        if (in->def.rhs(ts, y, k1, in->def.user) != 0) goto fail;
+        if (in->def.kind == FC_SOLVER_EULER) {
+            for (int i = 0; i < n; i++) y[i] += h * k1[i];
+        } else {
+            /* classical RK4; k4 holds the stage state until it takes the last slope */
+            for (int i = 0; i < n; i++) k4[i] = y[i] + 0.5 * h * k1[i];
+            if (in->def.rhs(ts + 0.5 * h, k4, k2, in->def.user) != 0) goto fail;
+            for (int i = 0; i < n; i++) k4[i] = y[i] + 0.5 * h * k2[i];
+            if (in->def.rhs(ts + 0.5 * h, k4, k3, in->def.user) != 0) goto fail;
+            for (int i = 0; i < n; i++) k4[i] = y[i] + h * k3[i];
+            double *stage = k4;
+            /* k4 = f(ts + h, stage): evaluate into k2's slot after using k2 */
+            for (int i = 0; i < n; i++) y[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i]);
+            if (in->def.rhs(ts + h, stage, k2, in->def.user) != 0) goto fail;
+            for (int i = 0; i < n; i++) y[i] += h / 6.0 * k2[i];
+        }
+        if (!allFinite(y, n)) goto fail;
+        in->fixedSteps++;
+    }
+    return FC_OK;
+fail:
+    memcpy(y, y0, (size_t)n * sizeof(double));
+    return FC_DISCARD;
+}
+
+static long adaptiveSteps(const fc_Integrator *in)
+{
+    long nst = 0;
+    if (!in->initialised) return 0;
+    if (in->def.kind == FC_SOLVER_ARKODE_ERK)
+        ERKStepGetNumSteps(in->mem, &nst);
+    else
+        CVodeGetNumSteps(in->mem, &nst);
+    return nst;
+}
+
+static fc_Status advanceAdaptive(fc_Integrator *in, double t, double tEnd, double *y, bool restart)
+{
+    const int n = in->def.n;
+    double *yv = N_VGetArrayPointer(in->y);
+    const bool erk = in->def.kind == FC_SOLVER_ARKODE_ERK;
+    if (restart || !in->initialised) {
+        in->stepsBase += adaptiveSteps(in);
+        memcpy(yv, y, (size_t)n * sizeof(double));
+        int flag = erk ? ERKStepReInit(in->mem, sunRhs, t, in->y) : CVodeReInit(in->mem, t, in->y);
+        if (flag < 0) {
+            fc_Log(&in->def.logger, FC_LOG_WARNING, "solver re-initialisation at t = %.17g failed (%d)", t, flag);
+            in->initialised = false;
+            return FC_DISCARD;
+        }
+        in->initialised = true;
+    }
+    sunrealtype tret = t;
+    int flag;
+    if (erk) {
+        flag = ERKStepSetStopTime(in->mem, tEnd);
+        if (flag >= 0) flag = ERKStepEvolve(in->mem, tEnd, in->y, &tret, ARK_NORMAL);
+    } else {
+        flag = CVodeSetStopTime(in->mem, tEnd);
+        if (flag >= 0) flag = CVode(in->mem, tEnd, in->y, &tret, CV_NORMAL);
+    }
+    if (flag < 0 || !allFinite(yv, n)) {
+        fc_Log(&in->def.logger, FC_LOG_WARNING, "solver failed between t = %.17g and %.17g (flag %d, reached %.17g)",
+               t, tEnd, flag, (double)tret);
+        /* the history is spoilt: start afresh from the kept state next time */
+        in->stepsBase += adaptiveSteps(in);
+        in->initialised = false;
+        return FC_DISCARD;
+    }
+    memcpy(y, yv, (size_t)n * sizeof(double));
+    return FC_OK;
+}
+
+fc_Status fc_IntegratorAdvance(fc_Integrator *in, double t, double tEnd, double *y, bool restart)
+{
+    if (!(tEnd > t)) return FC_ERROR;
+    if (isAdaptive(in->def.kind)) return advanceAdaptive(in, t, tEnd, y, restart);
+    return advanceFixed(in, t, tEnd, y);
+}
+
+long fc_IntegratorSteps(const fc_Integrator *in)
+{
+    if (!isAdaptive(in->def.kind)) return in->fixedSteps;
+    return in->stepsBase + adaptiveSteps(in);
+}

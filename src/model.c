@@ -1,0 +1,356 @@
+/* foilcat: the model: state, right-hand side assembled from the wrenches,
+ * time stepping, outputs and snapshots (model.md sections 1-4). */
+#include <stdlib.h>
+#include <string.h>
+
+#include "fc_internal.h"
+
+#define PI 3.14159265358979323846
+
+/* Attitudes beyond which the run is over: a capsize or a pitch-pole. */
+#define FC_ROLL_LIMIT (85.0 * PI / 180.0)
+#define FC_PITCH_LIMIT (80.0 * PI / 180.0)
+
+struct fc_Model {
+    fc_Config cfg;
+    fc_ModelDef def;
+    fc_Inputs in;
+    fc_ControllerSwitches sw;
+    fc_MassProperties mp;
+    fc_RigidBody rb;
+    double zEq;   /* elevation of G at equilibrium [m] */
+    double b1[3]; /* linear damping heave, roll, pitch */
+    double t;
+    double y[FC_NSTATE];
+    double atol[FC_NSTATE];
+    fc_Integrator *integrator;
+    bool restart; /* the adaptive solver must re-initialise at the next advance */
+    int thrustFrozen;
+    double frozenThrust;
+    long rhsCount;
+    long stepOffset;
+};
+
+fc_ModelDef fc_DefaultModelDef(void)
+{
+    fc_ModelDef d = {0};
+    d.foils = FC_FOILS_NONE;
+    d.hydrostatics = FC_HYDROSTATICS_LINEAR;
+    d.solver = FC_SOLVER_CVODE_BDF;
+    d.maxStep = 0.01;
+    d.tolerance = 1e-6;
+    d.propulsionMode = FC_PROPULSION_PRESCRIBED_SPEED;
+    d.initialSpeed = 5.0;
+    d.wavesLength = 13.45;
+    return d;
+}
+
+fc_Inputs fc_DefaultInputs(void)
+{
+    fc_Inputs in = {0};
+    in.rideHeightTarget = 0.8;
+    in.speedTarget = 5.0;
+    return in;
+}
+
+/* Everything the right-hand side computes besides the derivative. */
+typedef struct {
+    fc_Wrench wrench[FC_WRENCH_COUNT];
+    double thrust;
+    double wettedSurface;
+} Evaluation;
+
+/* dy/dt at (t, y). Returns 0, or 1 when the state is outside the model's
+ * validity (pitch at 90 deg, non-finite values). */
+static int evaluate(const fc_Model *m, double t, const double *y, double *ydot, Evaluation *ev)
+{
+    const double *eta = y, *nu = y + 6, *act = y + 12;
+    fc_Kinematics k = {eta, nu, fc_RotationEB(eta[3], eta[4], eta[5]), t};
+    fc_Mat3 T;
+    if (!fc_EulerRateMatrix(eta[3], eta[4], &T)) return 1;
+
+    memset(ev, 0, sizeof *ev);
+    fc_Wrench *w = ev->wrench;
+    const double weight = m->mp.mass * m->cfg.env.gravity;
+    w[FC_WRENCH_GRAVITY] = fc_Gravity(m->mp.mass, &m->cfg.env, &k);
+    w[FC_WRENCH_HYDROSTATIC] = fc_HydrostaticsLinear(&m->cfg.linear, weight, m->zEq, &k);
+    ev->wettedSurface = m->cfg.wettedSurfaceRest; /* linear mode: S_w = S_w0 */
+    double swRatio = ev->wettedSurface / m->cfg.wettedSurfaceRest;
+    w[FC_WRENCH_DAMPING] = fc_Damping(m->b1, m->cfg.damping.quadratic,
+                                      m->cfg.damping.wettedWeighting ? swRatio : 1.0, &k);
+    /* hull, rudders, foils, sail and Froude-Krylov come with later releases */
+
+    fc_Wrench *total = &w[FC_WRENCH_TOTAL];
+    for (int i = 0; i < FC_WRENCH_TOTAL; i++) fc_WrenchAdd(total, &w[i]);
+
+    switch (m->def.propulsionMode) {
+    case FC_PROPULSION_PRESCRIBED_SPEED:
+        ev->thrust = fc_PrescribedSpeedThrust(&m->rb, nu, total->f[0], m->in.speedTarget, m->cfg.speedTimeConstant);
+        break;
+    case FC_PROPULSION_CONSTANT_THRUST:
+        ev->thrust = m->thrustFrozen ? m->frozenThrust
+                                     : fc_PrescribedSpeedThrust(&m->rb, nu, total->f[0], m->in.speedTarget,
+                                                                m->cfg.speedTimeConstant);
+        break;
+    default:
+        ev->thrust = 0.0;
+    }
+    total->f[0] += ev->thrust;
+
+    if (ydot) {
+        double vE[3];
+        fc_MatVec(&k.R, nu, vE);
+        fc_MatVec(&T, nu + 3, ydot + 3); /* Euler rates (H 8-10) */
+        ydot[0] = vE[0];
+        ydot[1] = vE[1];
+        ydot[2] = vE[2];
+        fc_RigidBodyAcceleration(&m->rb, nu, total, ydot + 6);
+        double command[FC_ACT_COUNT];
+        fc_ActuatorCommands(&m->cfg, &m->sw, &m->in, eta, nu, &k.R, command);
+        for (int i = 0; i < FC_ACT_COUNT; i++)
+            ydot[12 + i] = fc_ActuatorRate(&m->cfg.actuator[i], command[i], act[i]);
+        for (int i = 0; i < FC_NSTATE; i++)
+            if (!isfinite(ydot[i])) return 1;
+    }
+    return 0;
+}
+
+static int rhsCallback(double t, const double *y, double *ydot, void *user)
+{
+    fc_Model *m = user;
+    Evaluation ev;
+    m->rhsCount++;
+    return evaluate(m, t, y, ydot, &ev);
+}
+
+static bool checkDef(const fc_ModelDef *d, char *err, size_t errSize)
+{
+    if (d->foils != FC_FOILS_NONE) {
+        fc_SetError(err, errSize, "foils = %d: L- and V-foils are not modelled in this release; use 0 (rudders only)",
+                    d->foils);
+        return false;
+    }
+    if (d->hydrostatics != FC_HYDROSTATICS_LINEAR) {
+        fc_SetError(err, errSize, "hydrostatics = %d: the nonlinear mesh hydrostatics are not in this release; use 0",
+                    d->hydrostatics);
+        return false;
+    }
+    if (d->propulsionMode < FC_PROPULSION_NONE || d->propulsionMode > FC_PROPULSION_SAIL) {
+        fc_SetError(err, errSize, "propulsion.mode = %d is not one of 0 none, 1 prescribed speed, 2 constant thrust, 3 sail",
+                    d->propulsionMode);
+        return false;
+    }
+    if (d->propulsionMode == FC_PROPULSION_SAIL || d->wingController) {
+        fc_SetError(err, errSize, "the wing sail and its controller are not modelled in this release "
+                                  "(propulsion.mode 3, wing.controller)");
+        return false;
+    }
+    if (d->wavesHeight != 0.0) {
+        fc_SetError(err, errSize, "waves.height = %g: waves are not modelled in this release; use 0", d->wavesHeight);
+        return false;
+    }
+    const double vals[] = {d->maxStep, d->tolerance, d->initialSpeed, d->initialHeading, d->initialHeave,
+                           d->initialRoll, d->initialPitch};
+    for (size_t i = 0; i < sizeof vals / sizeof vals[0]; i++)
+        if (!isfinite(vals[i])) {
+            fc_SetError(err, errSize, "a model parameter is not finite");
+            return false;
+        }
+    if (!(d->maxStep > 0.0) || !(d->tolerance > 0.0)) {
+        fc_SetError(err, errSize, "solver.maxStep (%g) and the tolerance (%g) must be positive", d->maxStep,
+                    d->tolerance);
+        return false;
+    }
+    if (fabs(d->initialRoll) >= FC_ROLL_LIMIT || fabs(d->initialPitch) >= FC_PITCH_LIMIT) {
+        fc_SetError(err, errSize, "initial roll or pitch beyond the model's attitude limits");
+        return false;
+    }
+    return true;
+}
+
+fc_Model *fc_ModelCreate(const fc_Config *cfg, const fc_ModelDef *def, const fc_Inputs *in, double t0, char *err,
+                         size_t errSize)
+{
+    if (!cfg || !def || !in || !isfinite(t0)) {
+        fc_SetError(err, errSize, "fc_ModelCreate: missing configuration, parameters, inputs or start time");
+        return NULL;
+    }
+    if (fc_ConfigValidate(cfg, err, errSize) != FC_OK || !checkDef(def, err, errSize)) return NULL;
+    fc_Model *m = calloc(1, sizeof *m);
+    if (!m) {
+        fc_SetError(err, errSize, "out of memory creating the model");
+        return NULL;
+    }
+    m->cfg = *cfg;
+    m->def = *def;
+    m->in = *in;
+    m->sw.rudderAutopilot = def->rudderAutopilot;
+    m->sw.foilController = def->foilController;
+    m->sw.tfoilController = def->tfoilController;
+    m->mp = fc_MassCompose(cfg->component, FC_COMPONENT_COUNT);
+    double none[6] = {0};
+    if (!fc_RigidBodyInit(&m->rb, &m->mp, cfg->addedMassEnabled ? cfg->addedMass : none)) {
+        fc_SetError(err, errSize, "%s: the mass matrix is not positive definite", cfg->source);
+        free(m);
+        return NULL;
+    }
+    /* Positions in the configuration are from the calm waterline at rest, so
+     * G's elevation at equilibrium is its height there (linear mode). */
+    m->zEq = m->mp.cg[2];
+    /* (H 18) defaults: B1 = 2 zeta sqrt(C_ii M_ii) */
+    const double C[3] = {cfg->linear.heave, cfg->linear.roll, cfg->linear.pitch};
+    const double M[3] = {m->rb.translational[2], m->rb.rotational.m[0][0], m->rb.rotational.m[1][1]};
+    for (int i = 0; i < 3; i++) m->b1[i] = 2.0 * cfg->damping.ratio[i] * sqrt(C[i] * M[i]);
+
+    m->t = t0;
+    double *y = m->y;
+    y[2] = m->zEq + def->initialHeave;
+    y[3] = def->initialRoll;
+    y[4] = cfg->linear.equilibriumPitch + def->initialPitch;
+    y[5] = def->initialHeading;
+    y[6] = def->initialSpeed;
+    /* actuators start at their commands: no start-up transient */
+    fc_Mat3 R = fc_RotationEB(y[3], y[4], y[5]);
+    double command[FC_ACT_COUNT];
+    fc_ActuatorCommands(&m->cfg, &m->sw, &m->in, y, y + 6, &R, command);
+    for (int i = 0; i < FC_ACT_COUNT; i++) y[12 + i] = command[i];
+
+    /* absolute tolerances: rtol times a scale per component (1 m, 1 rad, 1 m/s, 1 rad/s) x 1e-2 */
+    for (int i = 0; i < FC_NSTATE; i++) m->atol[i] = def->tolerance * 1e-2;
+    fc_IntegratorDef idef = {def->solver, FC_NSTATE, def->maxStep, def->tolerance, m->atol, rhsCallback, m,
+                             def->logger};
+    m->integrator = fc_IntegratorCreate(&idef, err, errSize);
+    if (!m->integrator) {
+        free(m);
+        return NULL;
+    }
+    m->restart = true;
+    return m;
+}
+
+void fc_ModelDestroy(fc_Model *m)
+{
+    if (!m) return;
+    fc_IntegratorDestroy(m->integrator);
+    free(m);
+}
+
+static double currentThrust(const fc_Model *m)
+{
+    Evaluation ev;
+    if (evaluate(m, m->t, m->y, NULL, &ev) != 0) return m->frozenThrust;
+    return ev.thrust;
+}
+
+void fc_ModelSetInputs(fc_Model *m, const fc_Inputs *in)
+{
+    if (memcmp(&m->in, in, sizeof *in) == 0) return;
+    /* constant thrust: frozen at the value that held the approach speed, at
+     * the rudder execute (the first change of the rudder or heading order) */
+    if (m->def.propulsionMode == FC_PROPULSION_CONSTANT_THRUST && !m->thrustFrozen &&
+        (in->rudderCommand != m->in.rudderCommand || in->headingTarget != m->in.headingTarget)) {
+        m->frozenThrust = currentThrust(m);
+        m->thrustFrozen = 1;
+    }
+    m->in = *in;
+    m->restart = true;
+}
+
+fc_Status fc_ModelAdvance(fc_Model *m, double tEnd)
+{
+    if (!(tEnd > m->t) || !isfinite(tEnd)) return FC_ERROR;
+    double y0[FC_NSTATE];
+    memcpy(y0, m->y, sizeof y0);
+    fc_Status st = fc_IntegratorAdvance(m->integrator, m->t, tEnd, m->y, m->restart);
+    if (st != FC_OK) {
+        memcpy(m->y, y0, sizeof y0);
+        m->restart = true;
+        fc_Log(&m->def.logger, FC_LOG_WARNING,
+               "the integration from t = %.6g s to %.6g s failed (state non-finite or outside the model); "
+               "kept the state at t = %.6g s",
+               m->t, tEnd, m->t);
+        return FC_DISCARD;
+    }
+    if (fabs(m->y[3]) >= FC_ROLL_LIMIT || fabs(m->y[4]) >= FC_PITCH_LIMIT) {
+        fc_Log(&m->def.logger, FC_LOG_WARNING,
+               "the boat %s between t = %.6g s and %.6g s (roll %.1f deg, pitch %.1f deg); kept the state at t = %.6g s",
+               fabs(m->y[3]) >= FC_ROLL_LIMIT ? "capsized" : "pitch-poled", m->t, tEnd, m->y[3] * 180.0 / PI,
+               m->y[4] * 180.0 / PI, m->t);
+        memcpy(m->y, y0, sizeof y0);
+        m->restart = true;
+        return FC_DISCARD;
+    }
+    m->t = tEnd;
+    m->restart = false;
+    return FC_OK;
+}
+
+double fc_ModelTime(const fc_Model *m)
+{
+    return m->t;
+}
+
+void fc_ModelOutputs(const fc_Model *m, fc_Outputs *out)
+{
+    Evaluation ev;
+    memset(out, 0, sizeof *out);
+    evaluate(m, m->t, m->y, NULL, &ev);
+    memcpy(out->eta, m->y, sizeof out->eta);
+    memcpy(out->nu, m->y + 6, sizeof out->nu);
+    fc_Mat3 R = fc_RotationEB(m->y[3], m->y[4], m->y[5]);
+    double vE[3];
+    fc_MatVec(&R, m->y + 6, vE);
+    out->speed = hypot(vE[0], vE[1]);
+    out->drift = atan2(m->y[7], m->y[6]);
+    out->rudder = m->y[12 + FC_ACT_RUDDER];
+    out->rake = m->y[12 + FC_ACT_RAKE];
+    out->tfoil = m->y[12 + FC_ACT_TFOIL];
+    out->wing = m->y[12 + FC_ACT_WING];
+    out->wettedSurface = ev.wettedSurface;
+    out->wettedSurfaceRatio = ev.wettedSurface / m->cfg.wettedSurfaceRest;
+    out->thrust = ev.thrust;
+    memcpy(out->wrench, ev.wrench, sizeof out->wrench);
+    out->rhsCount = m->rhsCount;
+    out->stepCount = m->stepOffset + fc_IntegratorSteps(m->integrator);
+}
+
+void fc_ModelGetState(const fc_Model *m, fc_ModelState *s)
+{
+    memset(s, 0, sizeof *s);
+    s->time = m->t;
+    memcpy(s->y, m->y, sizeof s->y);
+    s->inputs = m->in;
+    s->thrustFrozen = m->thrustFrozen;
+    s->frozenThrust = m->frozenThrust;
+    s->rhsCount = m->rhsCount;
+    s->stepCount = m->stepOffset + fc_IntegratorSteps(m->integrator);
+}
+
+fc_Status fc_ModelSetState(fc_Model *m, const fc_ModelState *s)
+{
+    if (!isfinite(s->time) || !isfinite(s->frozenThrust)) return FC_ERROR;
+    for (int i = 0; i < FC_NSTATE; i++)
+        if (!isfinite(s->y[i])) return FC_ERROR;
+    m->t = s->time;
+    memcpy(m->y, s->y, sizeof m->y);
+    m->in = s->inputs;
+    m->thrustFrozen = s->thrustFrozen;
+    m->frozenThrust = s->frozenThrust;
+    m->rhsCount = s->rhsCount;
+    m->stepOffset = s->stepCount - fc_IntegratorSteps(m->integrator);
+    m->restart = true;
+    return FC_OK;
+}
+
+void fc_ModelRestartSolver(fc_Model *m)
+{
+    m->restart = true;
+}
+
+/* Energy of the undamped, unforced model relative to equilibrium (linear
+ * hydrostatics): kinetic + potential [J]. For the conservation tests. */
+double fc_ModelEnergy(const fc_Model *m)
+{
+    return fc_RigidBodyKineticEnergy(&m->rb, m->y + 6) +
+           fc_HydrostaticsLinearEnergy(&m->cfg.linear, m->zEq, m->y);
+}
