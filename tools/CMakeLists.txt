@@ -1,0 +1,17 @@
+# tools/: the FMI importer library, the metrics library and the C master.
+
+# fcm_import: open a .fmu like any importer (libzip, libxml2, dlopen).
+add_library(fcm_import STATIC fmi_import.c)
+target_include_directories(fcm_import PUBLIC
+  ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/fmu/include)
+target_link_libraries(fcm_import PUBLIC PkgConfig::LIBZIP LibXml2::LibXml2 ${CMAKE_DL_LIBS})
+
+# fcm_metrics: pure functions on time series (crossings, peaks, periods, ...).
+add_library(fcm_metrics STATIC metrics.c)
+target_include_directories(fcm_metrics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(fcm_metrics PUBLIC m)
+
+# foilcat: the C master (scenarios, CSV, metrics as table or JSON).
+add_executable(foilcat foilcat.c sim.c report.c)
+target_compile_definitions(foilcat PRIVATE FC_DEFAULT_FMU="${FC_FMU_PATH}")
+target_link_libraries(foilcat PRIVATE fcm_import fcm_metrics m)

@@ -1,0 +1,137 @@
+/* foilcat: metric reports (see report.h). */
+#include "report.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+int fcm_report_add(fcm_report *r, const char *group, const char *key, const char *unit,
+                   double value, int integer)
+{
+    if (r->n == r->cap) {
+        size_t cap = r->cap ? 2 * r->cap : 16;
+        fcm_metric *items = realloc(r->items, cap * sizeof *items);
+        if (items == NULL) return -1;
+        r->items = items;
+        r->cap = cap;
+    }
+    fcm_metric *m = &r->items[r->n++];
+    m->group = group;
+    m->key = key;
+    m->unit = unit ? unit : "";
+    m->value = value;
+    m->integer = integer;
+    return 0;
+}
+
+void fcm_report_free(fcm_report *r)
+{
+    free(r->items);
+    r->items = NULL;
+    r->n = r->cap = 0;
+}
+
+static void fcm_json_string(const char *s, FILE *out)
+{
+    fputc('"', out);
+    for (; *s != '\0'; s++) {
+        unsigned char ch = (unsigned char)*s;
+        if (ch == '"' || ch == '\\') fprintf(out, "\\%c", ch);
+        else if (ch < 0x20) fprintf(out, "\\u%04x", ch);
+        else fputc(ch, out);
+    }
+    fputc('"', out);
+}
+
+static void fcm_json_value(const fcm_metric *m, FILE *out)
+{
+    if (!isfinite(m->value)) fputs("null", out);
+    else if (m->integer) fprintf(out, "%.0f", m->value);
+    else fprintf(out, "%.17g", m->value);
+}
+
+static int fcm_same_group(const char *a, const char *b)
+{
+    if (a == NULL || b == NULL) return a == b;
+    return strcmp(a, b) == 0;
+}
+
+void fcm_report_json(const fcm_report *r, FILE *out)
+{
+    fputc('{', out);
+    const char *open = NULL;
+    int in_group = 0, first_top = 1, first_in = 1;
+    for (size_t i = 0; i < r->n; i++) {
+        const fcm_metric *m = &r->items[i];
+        if (in_group && !fcm_same_group(open, m->group)) {
+            fputc('}', out);
+            in_group = 0;
+        }
+        if (m->group != NULL && !in_group) {
+            if (!first_top) fputs(", ", out);
+            first_top = 0;
+            fcm_json_string(m->group, out);
+            fputs(": {", out);
+            open = m->group;
+            in_group = 1;
+            first_in = 1;
+        }
+        if (in_group) {
+            if (!first_in) fputs(", ", out);
+            first_in = 0;
+        } else {
+            if (!first_top) fputs(", ", out);
+            first_top = 0;
+        }
+        fcm_json_string(m->key, out);
+        fputs(": ", out);
+        fcm_json_value(m, out);
+    }
+    if (in_group) fputc('}', out);
+    fputs("}\n", out);
+}
+
+static void fcm_table_value(const fcm_metric *m, char *buf, size_t len)
+{
+    if (!isfinite(m->value)) snprintf(buf, len, "n/a");
+    else if (m->integer) snprintf(buf, len, "%.0f", m->value);
+    else snprintf(buf, len, "%.6g", m->value);
+}
+
+void fcm_report_table(const fcm_report *r, const char *title, FILE *out)
+{
+    if (title != NULL) fprintf(out, "%s\n", title);
+    int grouped = 0;
+    for (size_t i = 0; i < r->n; i++)
+        if (r->items[i].group != NULL) grouped = 1;
+    char buf[64];
+    if (!grouped) {
+        for (size_t i = 0; i < r->n; i++) {
+            fcm_table_value(&r->items[i], buf, sizeof buf);
+            fprintf(out, "  %-20s %14s %s\n", r->items[i].key, buf, r->items[i].unit);
+        }
+        return;
+    }
+    /* columns: the keys of the first group; rows: the groups */
+    const char *g0 = r->items[0].group;
+    fprintf(out, "  %-14s", "");
+    for (size_t i = 0; i < r->n && fcm_same_group(r->items[i].group, g0); i++)
+        fprintf(out, " %16s", r->items[i].key);
+    fputc('\n', out);
+    fprintf(out, "  %-14s", "");
+    for (size_t i = 0; i < r->n && fcm_same_group(r->items[i].group, g0); i++) {
+        char unit[40];
+        snprintf(unit, sizeof unit, "[%s]", r->items[i].unit[0] ? r->items[i].unit : "-");
+        fprintf(out, " %16s", unit);
+    }
+    fputc('\n', out);
+    for (size_t i = 0; i < r->n;) {
+        const char *g = r->items[i].group;
+        fprintf(out, "  %-14s", g ? g : "");
+        for (; i < r->n && fcm_same_group(r->items[i].group, g); i++) {
+            fcm_table_value(&r->items[i], buf, sizeof buf);
+            fprintf(out, " %16s", buf);
+        }
+        fputc('\n', out);
+    }
+}

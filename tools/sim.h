@@ -1,0 +1,79 @@
+/* foilcat: one co-simulation run of an opened FMU, as a real importer does
+ * it: fmi2Instantiate, fmi2SetupExperiment, the start values and parameters,
+ * fmi2EnterInitializationMode, fmi2ExitInitializationMode, fmi2DoStep over
+ * the communication points with fmi2Get* of every output, fmi2Terminate,
+ * fmi2FreeInstance. */
+#ifndef FCM_SIM_H
+#define FCM_SIM_H
+
+#include <stddef.h>
+#include <stdio.h>
+
+#include "fmi_import.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* NAME=VALUE settings applied before initialisation, in order; setting a
+ * name twice replaces its value (the later one wins). */
+typedef struct {
+    const fcm_variable *var;
+    char *text;     /* the value as given */
+    double real;    /* parsed Real */
+    int integer;    /* parsed Integer or Boolean */
+} fcm_assign;
+
+typedef struct {
+    fcm_assign *items;
+    size_t n, cap;
+} fcm_assignments;
+
+/* Add or replace `name` = `value`; the value is parsed with the variable's
+ * type from the model description. Returns 0, or -1 with a reason naming
+ * the variable (unknown name, value not of its type). */
+int fcm_assign_set(fcm_assignments *a, const fcm_fmu *fmu, const char *name,
+                   const char *value, char *err, size_t errlen);
+/* Parse "NAME=VALUE" and call fcm_assign_set. */
+int fcm_assign_parse(fcm_assignments *a, const fcm_fmu *fmu, const char *spec, char *err,
+                     size_t errlen);
+/* The value text currently assigned to `name`, or NULL. */
+const char *fcm_assign_get(const fcm_assignments *a, const char *name);
+void fcm_assign_free(fcm_assignments *a);
+
+typedef struct {
+    double start, stop, step; /* communication grid: start + k step, last point stop */
+    int debug_log;            /* fmi2Instantiate loggingOn and fmi2SetDebugLogging */
+    const fcm_assignments *assign;
+} fcm_run_config;
+
+/* The recorded outputs: column c of output variable cols[c] holds n_rows
+ * values at time[0..n_rows-1] (column-major, data + c * cap_rows). */
+typedef struct {
+    size_t n_cols;
+    const fcm_variable **cols;
+    size_t n_rows, cap_rows;
+    double *time;
+    double *data;
+    double wall_time; /* s, fmi2EnterInitializationMode to the last fmi2DoStep */
+} fcm_series;
+
+/* Run one simulation. Returns 0, or -1 with a one-line reason naming the
+ * fmi2 function, the variable if any, the time and the FMU's last message.
+ * `out` is filled on success and must be freed with fcm_series_free (it is
+ * left empty on failure). */
+int fcm_run(const fcm_fmu *fmu, const fcm_run_config *cfg, fcm_series *out, char *err,
+            size_t errlen);
+void fcm_series_free(fcm_series *s);
+
+/* Column of output `name` (n_rows values), or NULL. */
+const double *fcm_series_column(const fcm_series *s, const char *name);
+
+/* CSV: header "time" and the output names, one row per communication point. */
+int fcm_series_write_csv(const fcm_series *s, const char *path, char *err, size_t errlen);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif
