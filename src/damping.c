@@ -2,7 +2,7 @@
  * model.md 3.3). */
 #include "fc_internal.h"
 
-fc_Wrench fc_Damping(const double b1[3], const double b2[3], double weight, const fc_Kinematics *k)
+fc_Wrench fc_DampingWrench(const double b1[3], const double b2[3], double weight, const fc_Kinematics *k)
 {
     /* Z = -(B1z w + B2z w|w|) [N], K = -(B1p p + B2p p|p|),
      * M = -(B1q q + B2q q|q|) [N.m]; [ext] scaled by S_w/S_w0. */

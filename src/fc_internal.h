@@ -115,7 +115,7 @@ double fc_HydrostaticsLinearEnergy(const fc_LinearHydrostatics *c, double zEq, c
 
 /* Linear + quadratic damping in heave, roll, pitch (H 18); b1 and b2 for
  * (w, p, q); weight = S_w / S_w0 when weighting is on, else 1. */
-fc_Wrench fc_Damping(const double b1[3], const double b2[3], double weight, const fc_Kinematics *k);
+fc_Wrench fc_DampingWrench(const double b1[3], const double b2[3], double weight, const fc_Kinematics *k);
 
 /* Prescribed surge speed (model.md 3.7): the thrust along x_B [N] that holds
  * u at uTarget, relaxing to it with timeConstant [s]; xOthers is the surge

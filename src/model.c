@@ -76,7 +76,7 @@ static int evaluate(const fc_Model *m, double t, const double *y, double *ydot, 
     w[FC_WRENCH_HYDROSTATIC] = fc_HydrostaticsLinear(&m->cfg.linear, weight, m->zEq, &k);
     ev->wettedSurface = m->cfg.wettedSurfaceRest; /* linear mode: S_w = S_w0 */
     double swRatio = ev->wettedSurface / m->cfg.wettedSurfaceRest;
-    w[FC_WRENCH_DAMPING] = fc_Damping(m->b1, m->cfg.damping.quadratic,
+    w[FC_WRENCH_DAMPING] = fc_DampingWrench(m->b1, m->cfg.damping.quadratic,
                                       m->cfg.damping.wettedWeighting ? swRatio : 1.0, &k);
     /* hull, rudders, foils, sail and Froude-Krylov come with later releases */
 

@@ -4,7 +4,7 @@
 
 static bool invert3(const fc_Mat3 *A, fc_Mat3 *inv)
 {
-    const double(*a)[3] = A->m;
+    const double(*a)[3] = (const double(*)[3])A->m;
     double c00 = a[1][1] * a[2][2] - a[1][2] * a[2][1];
     double c01 = a[1][2] * a[2][0] - a[1][0] * a[2][2];
     double c02 = a[1][0] * a[2][1] - a[1][1] * a[2][0];
@@ -35,7 +35,7 @@ bool fc_RigidBodyInit(fc_RigidBody *rb, const fc_MassProperties *mp, const doubl
     rb->rotational = I;
     for (int i = 0; i < 3; i++) rb->rotational.m[i][i] += rb->added[3 + i];
     /* positive definite: leading minors > 0 */
-    const double(*r)[3] = rb->rotational.m;
+    double(*r)[3] = rb->rotational.m;
     if (!(rb->translational[0] > 0 && rb->translational[1] > 0 && rb->translational[2] > 0))
         return false;
     if (!(r[0][0] > 0 && r[1][1] > 0 && r[0][0] * r[2][2] - r[0][2] * r[2][0] > 0)) return false;
