@@ -5,9 +5,9 @@
 
 #include "fc_internal.h"
 
-#define PI 3.14159265358979323846
 
 /* Attitudes beyond which the run is over: a capsize or a pitch-pole. */
+#define PI 3.14159265358979323846
 #define FC_ROLL_LIMIT (85.0 * PI / 180.0)
 #define FC_PITCH_LIMIT (80.0 * PI / 180.0)
 
@@ -29,6 +29,7 @@ struct fc_Model {
     double frozenThrust;
     long rhsCount;
     long stepOffset;
+    int failure; /* last reason the right-hand side refused a state */
 };
 
 fc_ModelDef fc_DefaultModelDef(void)
@@ -60,14 +61,30 @@ typedef struct {
     double wettedSurface;
 } Evaluation;
 
-/* dy/dt at (t, y). Returns 0, or 1 when the state is outside the model's
- * validity (pitch at 90 deg, non-finite values). */
+/* Why a state is outside the model (the right-hand side's return codes). */
+enum { FAIL_NONE, FAIL_NONFINITE, FAIL_CAPSIZE, FAIL_PITCHPOLE };
+
+static const char *failureText(int code)
+{
+    switch (code) {
+    case FAIL_CAPSIZE: return "the boat capsized (roll beyond 85 deg)";
+    case FAIL_PITCHPOLE: return "the boat pitch-poled (pitch beyond 80 deg)";
+    case FAIL_NONFINITE: return "the state became non-finite";
+    default: return "the solver failed";
+    }
+}
+
+/* dy/dt at (t, y). Returns FAIL_NONE, or why the state is outside the
+ * model's validity: a capsize, a pitch-pole (which also keeps the Euler
+ * angles away from their singularity at 90 deg), non-finite values. */
 static int evaluate(const fc_Model *m, double t, const double *y, double *ydot, Evaluation *ev)
 {
     const double *eta = y, *nu = y + 6, *act = y + 12;
+    if (!(fabs(eta[3]) < FC_ROLL_LIMIT)) return isfinite(eta[3]) ? FAIL_CAPSIZE : FAIL_NONFINITE;
+    if (!(fabs(eta[4]) < FC_PITCH_LIMIT)) return isfinite(eta[4]) ? FAIL_PITCHPOLE : FAIL_NONFINITE;
     fc_Kinematics k = {eta, nu, fc_RotationEB(eta[3], eta[4], eta[5]), t};
     fc_Mat3 T;
-    if (!fc_EulerRateMatrix(eta[3], eta[4], &T)) return 1;
+    if (!fc_EulerRateMatrix(eta[3], eta[4], &T)) return FAIL_PITCHPOLE;
 
     memset(ev, 0, sizeof *ev);
     fc_Wrench *w = ev->wrench;
@@ -110,9 +127,9 @@ static int evaluate(const fc_Model *m, double t, const double *y, double *ydot, 
         for (int i = 0; i < FC_ACT_COUNT; i++)
             ydot[12 + i] = fc_ActuatorRate(&m->cfg.actuator[i], command[i], act[i]);
         for (int i = 0; i < FC_NSTATE; i++)
-            if (!isfinite(ydot[i])) return 1;
+            if (!isfinite(ydot[i])) return FAIL_NONFINITE;
     }
-    return 0;
+    return FAIL_NONE;
 }
 
 static int rhsCallback(double t, const double *y, double *ydot, void *user)
@@ -120,7 +137,9 @@ static int rhsCallback(double t, const double *y, double *ydot, void *user)
     fc_Model *m = user;
     Evaluation ev;
     m->rhsCount++;
-    return evaluate(m, t, y, ydot, &ev);
+    int code = evaluate(m, t, y, ydot, &ev);
+    if (code != FAIL_NONE) m->failure = code;
+    return code; /* > 0: recoverable, an adaptive solver retries with a smaller step */
 }
 
 static bool checkDef(const fc_ModelDef *d, char *err, size_t errSize)
@@ -261,23 +280,18 @@ fc_Status fc_ModelAdvance(fc_Model *m, double tEnd)
     if (!(tEnd > m->t) || !isfinite(tEnd)) return FC_ERROR;
     double y0[FC_NSTATE];
     memcpy(y0, m->y, sizeof y0);
+    m->failure = FAIL_NONE;
     fc_Status st = fc_IntegratorAdvance(m->integrator, m->t, tEnd, m->y, m->restart);
+    if (st == FC_OK) {
+        Evaluation ev;
+        int code = evaluate(m, tEnd, m->y, NULL, &ev);
+        if (code != FAIL_NONE) m->failure = code, st = FC_DISCARD;
+    }
     if (st != FC_OK) {
         memcpy(m->y, y0, sizeof y0);
         m->restart = true;
-        fc_Log(&m->def.logger, FC_LOG_WARNING,
-               "the integration from t = %.6g s to %.6g s failed (state non-finite or outside the model); "
-               "kept the state at t = %.6g s",
-               m->t, tEnd, m->t);
-        return FC_DISCARD;
-    }
-    if (fabs(m->y[3]) >= FC_ROLL_LIMIT || fabs(m->y[4]) >= FC_PITCH_LIMIT) {
-        fc_Log(&m->def.logger, FC_LOG_WARNING,
-               "the boat %s between t = %.6g s and %.6g s (roll %.1f deg, pitch %.1f deg); kept the state at t = %.6g s",
-               fabs(m->y[3]) >= FC_ROLL_LIMIT ? "capsized" : "pitch-poled", m->t, tEnd, m->y[3] * 180.0 / PI,
-               m->y[4] * 180.0 / PI, m->t);
-        memcpy(m->y, y0, sizeof y0);
-        m->restart = true;
+        fc_Log(&m->def.logger, FC_LOG_WARNING, "between t = %.9g s and %.9g s %s; kept the state at t = %.9g s", m->t,
+               tEnd, failureText(m->failure), m->t);
         return FC_DISCARD;
     }
     m->t = tEnd;

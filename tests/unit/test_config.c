@@ -1,0 +1,146 @@
+/* The yacht configuration loader: the default file loads with its units
+ * converted, and every kind of bad file gives an error that names the file,
+ * the line and the element, leaving the caller's configuration untouched. */
+#include <unistd.h>
+
+#include "check.h"
+#include "fc_internal.h"
+
+static char *readAll(const char *path)
+{
+    FILE *f = fopen(path, "rb");
+    if (!f) return NULL;
+    fseek(f, 0, SEEK_END);
+    long n = ftell(f);
+    fseek(f, 0, SEEK_SET);
+    char *s = malloc((size_t)n + 1);
+    if (s && fread(s, 1, (size_t)n, f) != (size_t)n) {
+        free(s);
+        s = NULL;
+    }
+    if (s) s[n] = '\0';
+    fclose(f);
+    return s;
+}
+
+/* text with the first occurrence of `from` replaced by `to` */
+static char *replaced(const char *text, const char *from, const char *to)
+{
+    const char *at = strstr(text, from);
+    if (!at) return NULL;
+    size_t n = strlen(text) - strlen(from) + strlen(to);
+    char *out = malloc(n + 1);
+    size_t head = (size_t)(at - text);
+    memcpy(out, text, head);
+    strcpy(out + head, to);
+    strcat(out, at + strlen(from));
+    return out;
+}
+
+static int lineOf(const char *text, const char *what)
+{
+    const char *at = strstr(text, what);
+    int line = 1;
+    for (const char *p = text; p && at && p < at; p++)
+        if (*p == '\n') line++;
+    return line;
+}
+
+/* Loads a mutated copy; expects FC_ERROR with every fragment in the message.
+ * `from` and `to` may hold two replacements separated by '|'. */
+static void expectError(fc_TestCounts *c, const char *base, const char *from, const char *to,
+                        const char *fragments[], int nfrag, bool wantLine)
+{
+    char f1[256], t1[256];
+    const char *f2 = strchr(from, '|'), *t2 = strchr(to, '|');
+    snprintf(f1, sizeof f1, "%.*s", f2 ? (int)(f2 - from) : (int)strlen(from), from);
+    snprintf(t1, sizeof t1, "%.*s", t2 ? (int)(t2 - to) : (int)strlen(to), to);
+    char *text = replaced(base, f1, t1);
+    if (text && f2 && t2) {
+        char *again = replaced(text, f2 + 1, t2 + 1);
+        free(text);
+        text = again;
+    }
+    from = f1;
+    to = t1;
+    CHECK_TRUE(c, text != NULL, "mutation target '%s' found", from);
+    if (!text) return;
+    char path[] = "/tmp/foilcat_test_config_XXXXXX";
+    int fd = mkstemp(path);
+    FILE *f = fdopen(fd, "w");
+    fputs(text, f);
+    fclose(f);
+    fc_Config cfg;
+    memset(&cfg, 0x5a, sizeof cfg);
+    fc_Config before = cfg;
+    char err[1024] = "";
+    fc_Status st = fc_ConfigLoad(path, &cfg, err, sizeof err);
+    CHECK_TRUE(c, st == FC_ERROR, "'%s' -> '%s' is refused", from, to);
+    CHECK_TRUE(c, strstr(err, path) != NULL, "message names the file: %s", err);
+    for (int i = 0; i < nfrag; i++)
+        CHECK_TRUE(c, strstr(err, fragments[i]) != NULL, "message has '%s': %s", fragments[i], err);
+    if (wantLine) {
+        char at[64];
+        snprintf(at, sizeof at, ":%d:", lineOf(text, to[0] ? to : from));
+        CHECK_TRUE(c, strstr(err, at) != NULL, "message has the line %s: %s", at, err);
+    }
+    CHECK_TRUE(c, memcmp(&cfg, &before, sizeof cfg) == 0, "configuration untouched");
+    printf("refused as expected: %s\n", err);
+    unlink(path);
+    free(text);
+}
+
+int main(void)
+{
+    fc_TestCounts c = {0};
+    char err[1024];
+    fc_Config cfg;
+    CHECK_TRUE(&c, fc_ConfigLoad(FC_TEST_CONFIG, &cfg, err, sizeof err) == FC_OK, "default loads: %s", err);
+    CHECK_NEAR(&c, cfg.actuator[FC_ACT_RUDDER].max, 35.0 * 3.14159265358979323846 / 180.0, 1e-15, "deg -> rad");
+    CHECK_NEAR(&c, cfg.actuator[FC_ACT_RUDDER].rate, 30.0 * 3.14159265358979323846 / 180.0, 1e-15,
+               "deg/s -> rad/s");
+    CHECK_NEAR(&c, cfg.component[FC_COMPONENT_HULL].mass, 1400.0, 0.0, "hull mass (Table 2)");
+    CHECK_NEAR(&c, cfg.heading.gain, 4.0, 0.0, "heading gain (Table 1)");
+    CHECK_TRUE(&c, !cfg.addedMassEnabled && cfg.damping.wettedWeighting, "booleans read");
+
+    char *base = readAll(FC_TEST_CONFIG);
+    CHECK_TRUE(&c, base != NULL, "read %s", FC_TEST_CONFIG);
+    if (!base) return fc_TestFinish(&c);
+
+    const char *missing[] = {"<environment/gravity>", "missing"};
+    expectError(&c, base, "<gravity unit=\"m/s2\">9.81</gravity>", "", missing, 2, false);
+    const char *malformed[] = {"cannot read"};
+    expectError(&c, base, "</environment>", "", malformed, 1, false);
+    const char *range[] = {"<environment/waterDensity>", "outside"};
+    expectError(&c, base, "<waterDensity unit=\"kg/m3\">1025</waterDensity>",
+                "<waterDensity unit=\"kg/m3\">10</waterDensity>", range, 2, true);
+    const char *unknown[] = {"unknown element", "<environment/gravityy>"};
+    expectError(&c, base, "<gravity unit=\"m/s2\">9.81</gravity>", "<gravityy unit=\"m/s2\">9.81</gravityy>",
+                unknown, 2, true);
+    const char *unit[] = {"<environment/gravity>", "m/s2", "\"m/s\""};
+    expectError(&c, base, "<gravity unit=\"m/s2\">9.81</gravity>", "<gravity unit=\"m/s\">9.81</gravity>", unit, 3,
+                true);
+    const char *nounit[] = {"<environment/gravity>", "no unit"};
+    expectError(&c, base, "<gravity unit=\"m/s2\">9.81</gravity>", "<gravity>9.81</gravity>", nounit, 2, true);
+    const char *nan[] = {"<environment/gravity>", "not a finite number"};
+    expectError(&c, base, "<gravity unit=\"m/s2\">9.81</gravity>", "<gravity unit=\"m/s2\">9.8x1</gravity>", nan, 2,
+                true);
+    expectError(&c, base, "<gravity unit=\"m/s2\">9.81</gravity>", "<gravity unit=\"m/s2\">nan</gravity>", nan, 2,
+                true);
+    const char *twice[] = {"<environment/gravity>", "twice"};
+    expectError(&c, base, "<gravity unit=\"m/s2\">9.81</gravity>",
+                "<gravity unit=\"m/s2\">9.81</gravity><gravity unit=\"m/s2\">9.81</gravity>", twice, 2, true);
+    const char *boolean[] = {"<addedMass/enabled>", "true or false"};
+    expectError(&c, base, "<enabled>false</enabled>", "<enabled>no</enabled>", boolean, 2, true);
+    const char *root[] = {"root element"};
+    expectError(&c, base, "<yacht>|</yacht>", "<boat>|</boat>", root, 1, false);
+    const char *limits[] = {"min must be below max"};
+    expectError(&c, base, "<min unit=\"deg\">-35</min>|<max unit=\"deg\">35</max>",
+                "<min unit=\"deg\">0</min>|<max unit=\"deg\">0</max>", limits, 1, false);
+
+    memset(&cfg, 0, sizeof cfg);
+    CHECK_TRUE(&c, fc_ConfigLoad("/nonexistent/yacht.xml", &cfg, err, sizeof err) == FC_ERROR, "missing file");
+    CHECK_TRUE(&c, strstr(err, "/nonexistent/yacht.xml") != NULL, "names the missing file: %s", err);
+    free(base);
+    return fc_TestFinish(&c);
+}
