@@ -52,6 +52,8 @@ def fmt(v):
         return "true" if v else "false"
     if isinstance(v, int):
         return str(v)
+    if v is None:
+        return "n/a"
     if isinstance(v, float):
         return f"{v:.6g}"
     if isinstance(v, (list, dict)):
@@ -69,7 +71,14 @@ for name in names:
         continue
     if not isinstance(metrics, dict):
         metrics = {"value": metrics}
-    for key, value in metrics.items():
+    def flatten(prefix, d):
+        for key, value in d.items():
+            full = f"{prefix}{key}"
+            if isinstance(value, dict):
+                yield from flatten(full + ".", value)
+            else:
+                yield full, value
+    for key, value in flatten("", metrics):
         rows.append((name, key, fmt(value)))
 
 w0 = max([len("scenario")] + [len(r[0]) for r in rows])

@@ -109,7 +109,9 @@ fi
 # Debian's cmake, not the one fmpy's pip dependency puts into .venv/bin.
 CMAKE=/usr/bin/cmake
 [ -x "$CMAKE" ] || CMAKE="$(command -v cmake)"
-if [ ! -f "$BUILD/CMakeCache.txt" ]; then
+# Configure on the first run, and again when an earlier configure did not get
+# as far as writing the build system (later runs re-configure by themselves).
+if [ ! -f "$BUILD/CMakeCache.txt" ] || { [ ! -f "$BUILD/Makefile" ] && [ ! -f "$BUILD/build.ninja" ]; }; then
   say "configuring build/"
   "$CMAKE" -S "$ROOT" -B "$BUILD" -DCMAKE_BUILD_TYPE="${FC_BUILD_TYPE:-RelWithDebInfo}"
 fi

@@ -39,25 +39,26 @@ def vr_of(md, name):
 def straight_with_fmpy(importer, md, speed, stop_time, step, solver=2):
     """A straight run as the C master's `straight` scenario sets it up:
     prescribed-speed propulsion, initial surge speed = set point = `speed`.
-    Communication points t_n = n * step. Returns (time, {output: array})."""
+    Communication points t_n = n * step, the last one stop_time. Returns (time, {output: array})."""
     names = ["position.x", "position.y", "position.z", "speed", "velocity.u",
              "attitude.roll", "attitude.pitch", "attitude.yaw"]
     vr = {n: vr_of(md, n) for n in names}
     n_steps = int(round(stop_time / step))
     times = [0.0]
     rows = []
+    # the C master's order: setupExperiment, the settings, initialisation
     with importer.instance("instantiated") as s:
+        s.setupExperiment(startTime=0.0, stopTime=stop_time)
         s.setInteger([vr_of(md, "solver")], [solver])
         s.setInteger([vr_of(md, "propulsion.mode")], [1])
         s.setReal([vr_of(md, "initial.speed")], [speed])
-        s.setupExperiment(startTime=0.0, stopTime=stop_time)
-        s.enterInitializationMode()
         s.setReal([vr_of(md, "autopilot.speed")], [speed])
+        s.enterInitializationMode()
         s.exitInitializationMode()
         rows.append(s.getReal([vr[n] for n in names]))
         t = 0.0
         for i in range(n_steps):
-            t_next = (i + 1) * step
+            t_next = stop_time if i + 1 == n_steps else (i + 1) * step
             s.doStep(currentCommunicationPoint=t, communicationStepSize=t_next - t)
             t = t_next
             times.append(t)
@@ -110,6 +111,9 @@ def test_master_and_fmpy_agree(importer, model_description, master_path, fmu_pat
 
     t, out = straight_with_fmpy(importer, model_description, speed=5.0, stop_time=20.0, step=STEP)
     assert len(master["time"]) == len(t)
-    x_master, x_fmpy = master["position.x"][-1], out["position.x"][-1]
+    # x_final of the JSON metrics (printed with %.17g), the CSV's last row otherwise
+    x_master = float(metrics.get("x_final", master["position.x"][-1]))
+    assert x_master == master["position.x"][-1]
+    x_fmpy = out["position.x"][-1]
     assert math.isclose(x_master, x_fmpy, rel_tol=1e-9), \
         f"final x: master {x_master!r}, fmpy {x_fmpy!r}"
