@@ -136,7 +136,14 @@ double fcm_period(const double *crossings, size_t n_crossings)
 {
     if (n_crossings < 3) return NAN;
     size_t k = (n_crossings - 1) / 2;
-    return (crossings[2 * k] - crossings[0]) / (double)k;
+    double p0 = (crossings[2 * k] - crossings[0]) / (double)k;
+    if (n_crossings < 4) return p0;
+    /* the cycles between crossings of the other direction too: an error in
+     * the level moves up- and down-crossings in opposite senses, so the
+     * average of the two cancels it to first order */
+    size_t k1 = (n_crossings - 2) / 2;
+    double p1 = (crossings[2 * k1 + 1] - crossings[1]) / (double)k1;
+    return 0.5 * (p0 + p1);
 }
 
 double fcm_log_decrement(const double *peak_y, size_t n_peaks)
@@ -192,16 +199,26 @@ int fcm_decay_analyse(const double *t, const double *y, size_t n, fcm_decay_resu
         return -1;
     }
     double t0 = t[0], t1 = t[n - 1];
-    double level = fcm_mean_between(t, y, n, t1 - 0.25 * (t1 - t0), t1);
-
+    double tq = t1 - 0.25 * (t1 - t0);
+    double level = fcm_mean_between(t, y, n, tq, t1);
+    double lo = INFINITY, hi = -INFINITY;
+    for (size_t j = 0; j < n; j++)
+        if (t[j] >= tq) {
+            if (y[j] < lo) lo = y[j];
+            if (y[j] > hi) hi = y[j];
+        }
     double amp0 = 0.0;
     for (size_t j = 0; j < n; j++)
         if (fabs(y[j] - level) > amp0) amp0 = fabs(y[j] - level);
-    double hyst = 0.01 * amp0;
-
-    /* refine: mean over the whole cycles lying in the second half */
+    double hyst = 0.002 * amp0;
     size_t nc = fcm_crossings(t, y, n, level, hyst, cross, NULL, n);
-    if (nc >= 3) {
+
+    /* Still oscillating in the last quarter (range above 1 % of the initial
+     * amplitude): the mean there depends on where the record stops, so take
+     * the mean over the whole cycles that lie in the second half instead. A
+     * settled record keeps the mean of its last quarter (whole-cycle means
+     * of a strongly damped motion are biased by the decay). */
+    if (hi - lo > 0.01 * amp0 && nc >= 3) {
         double tmid = 0.5 * (t0 + t1);
         size_t last = nc - 1, first = last;
         while (first >= 2 && cross[first - 2] >= tmid) first -= 2;
@@ -212,7 +229,7 @@ int fcm_decay_analyse(const double *t, const double *y, size_t n, fcm_decay_resu
         amp0 = 0.0;
         for (size_t j = 0; j < n; j++)
             if (fabs(y[j] - level) > amp0) amp0 = fabs(y[j] - level);
-        hyst = 0.01 * amp0;
+        hyst = 0.002 * amp0;
         nc = fcm_crossings(t, y, n, level, hyst, cross, NULL, n);
     }
     r->equilibrium = level;

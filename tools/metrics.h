@@ -49,7 +49,9 @@ size_t fcm_peaks(const double *t, const double *y, size_t n, double level,
                  size_t max);
 
 /* Period as the mean over full cycles: from crossing 0 to crossing 2K,
- * K = floor((n_crossings - 1) / 2). NaN with fewer than 3 crossings. */
+ * K = floor((n_crossings - 1) / 2), averaged with the same from crossing 1
+ * (the other direction) when there are 4 crossings or more, which cancels
+ * a small error of the level to first order. NaN with fewer than 3. */
 double fcm_period(const double *crossings, size_t n_crossings);
 
 /* Logarithmic decrement per full cycle from successive peaks (alternating
@@ -71,10 +73,11 @@ typedef struct {
 } fcm_decay_result;
 
 /* Free decay analysis of y(t): the equilibrium is the mean over the last
- * quarter of the record, refined to the mean over the whole cycles found in
- * the second half; crossings of it with a hysteresis of 1 % of the initial
- * amplitude; period, log decrement and damping ratio as above. Returns 0, or
- * -1 if out of memory or n < 3. */
+ * quarter of the record; if the signal still oscillates there (range above
+ * 1 % of the initial amplitude), the mean over the whole cycles lying in
+ * the second half instead. Crossings of it with a hysteresis of 0.2 % of the
+ * initial amplitude; period, log decrement and damping ratio as above.
+ * Returns 0, or -1 if out of memory or n < 3. */
 int fcm_decay_analyse(const double *t, const double *y, size_t n, fcm_decay_result *r);
 
 #ifdef __cplusplus

@@ -1,0 +1,73 @@
+# FMU-level tests: C programs that load the packed FMU through fcm_import
+# (tools/), and tests of the C master `foilcat` itself. Each gets the FMU
+# path as its argument and depends on the fmu_package target.
+
+add_library(fcm_fmutest STATIC ft.c)
+target_link_libraries(fcm_fmutest PUBLIC fcm_import)
+
+function(fc_fmu_test name)
+  add_executable(${name} ${name}.c)
+  target_link_libraries(${name} PRIVATE fcm_fmutest Threads::Threads m)
+  if(TARGET fmu_package)
+    add_dependencies(${name} fmu_package)
+  endif()
+  add_test(NAME fmu.${name} COMMAND ${name} ${FC_FMU_PATH})
+  set_tests_properties(fmu.${name} PROPERTIES TIMEOUT 300 LABELS fmu)
+endfunction()
+
+fc_fmu_test(test_misuse)
+fc_fmu_test(test_parallel)
+fc_fmu_test(test_state)
+
+# metrics of the master on synthetic signals with known answers (no FMU)
+add_executable(test_metrics test_metrics.c)
+target_link_libraries(test_metrics PRIVATE fcm_metrics m)
+add_test(NAME fmu.test_metrics COMMAND test_metrics)
+
+# The master CLI: cli_check runs a command and checks its exit status, that
+# stdout is one JSON object with finite values where asked, and that a failure
+# says one line "foilcat: ..." matching a pattern on stderr.
+add_executable(cli_check cli_check.c)
+add_dependencies(cli_check foilcat)
+if(TARGET fmu_package)
+  add_dependencies(cli_check fmu_package)
+endif()
+
+function(fc_cli_test name)
+  add_test(NAME cli.${name} COMMAND cli_check ${ARGN})
+  set_tests_properties(cli.${name} PROPERTIES TIMEOUT 300 LABELS cli)
+endfunction()
+
+set(FOILCAT $<TARGET_FILE:foilcat>)
+fc_cli_test(straight_json
+  --json-finite speed_mean,x_final,y_final,roll_mean,pitch_mean,heave_mean,thrust_mean,wall_time,real_time_factor
+  --json-range speed_mean:4.5:5.5 --json-range x_final:250:350
+  -- ${FOILCAT} straight --json)
+fc_cli_test(decay_roll_json
+  --json-finite period,natural_frequency,damping_ratio,amplitude
+  --json-range period:0.05:20 --json-range amplitude:2.5:3.5 --json-range damping_ratio:0:1
+  -- ${FOILCAT} decay --dof roll --json)
+fc_cli_test(decay_heave_csv
+  --json-finite period,amplitude --json-range amplitude:0.04:0.06
+  --csv ${CMAKE_CURRENT_BINARY_DIR}/decay_heave.csv:401
+  -- ${FOILCAT} decay --dof heave --json --out ${CMAKE_CURRENT_BINARY_DIR}/decay_heave.csv)
+fc_cli_test(unknown_scenario --fail "unknown scenario 'nosuch'"
+  -- ${FOILCAT} nosuch)
+fc_cli_test(unknown_set_name --fail "no\\.such\\.variable"
+  -- ${FOILCAT} straight --stop-time 1 --set no.such.variable=1)
+fc_cli_test(set_out_of_range --fail "solver.*(fmi2Error|range)"
+  -- ${FOILCAT} straight --stop-time 1 --set solver=9)
+fc_cli_test(set_output --fail "speed.*fmi2Error"
+  -- ${FOILCAT} straight --stop-time 1 --set speed=3)
+fc_cli_test(set_bad_value --fail "not a valid Integer"
+  -- ${FOILCAT} straight --stop-time 1 --set solver=abc)
+fc_cli_test(fmu_missing --fail "nonexistent-dir/none\\.fmu"
+  -- ${FOILCAT} straight --fmu ${CMAKE_CURRENT_BINARY_DIR}/nonexistent-dir/none.fmu)
+fc_cli_test(fmu_not_zip --fail "zip"
+  -- ${FOILCAT} straight --fmu ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt)
+fc_cli_test(bad_foils --fail "--foils expects none, L or V"
+  -- ${FOILCAT} straight --foils X)
+fc_cli_test(bad_step --fail "--step"
+  -- ${FOILCAT} straight --step -1)
+fc_cli_test(bad_dof --fail "--dof expects heave, roll or pitch"
+  -- ${FOILCAT} decay --dof yaw)

@@ -1,0 +1,91 @@
+/* foilcat FMU tests: shared helpers (checks, a recording logger, instances).
+ *
+ * No global state: a test keeps its counters in an ft_test, every instance
+ * its own ft_log, so instances may run in threads. */
+#ifndef FT_H
+#define FT_H
+
+#include <stddef.h>
+#include <stdio.h>
+
+#include "fmi_import.h"
+
+#if defined(__GNUC__)
+#define FT_PRINTF(a, b) __attribute__((format(printf, a, b)))
+#else
+#define FT_PRINTF(a, b)
+#endif
+
+/* The longest message the FMU may log (interface.md: under 2048 characters). */
+#define FT_MAX_MESSAGE 2048
+
+typedef struct {
+    const char *name; /* test program */
+    const char *current; /* current case */
+    int checks, failures;
+} ft_test;
+
+typedef struct {
+    int n_messages;     /* logger calls */
+    int n_ok;           /* ... with status fmi2OK */
+    int n_bad_format;   /* format argument was not "%s" (or NULL) */
+    int n_too_long;     /* text of FT_MAX_MESSAGE characters or more */
+    int n_bad_args;     /* NULL instance name or category */
+    int echo;           /* copy every message to stderr */
+    char text[16384];   /* the messages since ft_log_clear, "[cat] text\n" each */
+    size_t len;
+} ft_log;
+
+/* An instance with its own callbacks and logger (allocated, so the
+ * callbacks outlive fmi2Instantiate as FMI requires). */
+typedef struct {
+    fmi2CallbackFunctions callbacks;
+    ft_log log;
+    const fcm_fmu *fmu;
+    fmi2Component c;
+} ft_inst;
+
+void ft_begin(ft_test *t, const char *name);
+void ft_case(ft_test *t, const char *name);
+/* Count a check; print it when it fails. Returns cond. */
+int ft_check(ft_test *t, int cond, const char *file, int line, const char *fmt, ...)
+    FT_PRINTF(5, 6);
+#define FT_CHECK(t, cond, ...) ft_check((t), (cond), __FILE__, __LINE__, __VA_ARGS__)
+/* Expect status `want` from `got`; msg names the call. */
+#define FT_STATUS(t, got, want, what)                                                     \
+    ft_check_status((t), (got), (want), (what), __FILE__, __LINE__)
+int ft_check_status(ft_test *t, fmi2Status got, fmi2Status want, const char *what,
+                    const char *file, int line);
+/* Print the summary; the process exit status (0 all passed). */
+int ft_end(ft_test *t);
+/* Print a message and exit(2): the test cannot go on (setup failed). */
+void ft_fatal(const char *fmt, ...) FT_PRINTF(1, 2);
+
+/* Open the FMU (fatal on failure). */
+fcm_fmu *ft_open(const char *path);
+/* The value reference of a variable of the given type (fatal if missing). */
+fmi2ValueReference ft_vr(const fcm_fmu *fmu, const char *name, fcm_type type);
+
+void ft_log_clear(ft_log *log);
+/* Case-insensitive search in the messages since the last clear. */
+int ft_log_contains(const ft_log *log, const char *needle);
+
+/* A new instance (ft_inst->c may be NULL if fmi2Instantiate refused).
+ * `guid` / `resource` NULL mean the FMU's own. */
+ft_inst *ft_new(const fcm_fmu *fmu, const char *name, fmi2Type type, const char *guid,
+                const char *resource, int logging_on);
+/* Free the instance (fmi2FreeInstance if any) and count the logger's rule
+ * violations (format not "%s", message too long, NULL category) as failures. */
+void ft_free(ft_test *t, ft_inst *in);
+/* fmi2SetupExperiment(0, stop), Enter and Exit initialisation; fatal checks. */
+int ft_init(ft_test *t, ft_inst *in, double stop);
+
+/* The value references of every Real output, in model-description order. */
+size_t ft_real_outputs(const fcm_fmu *fmu, fmi2ValueReference *vr, size_t max);
+
+/* Step from t0 by h, n times, recording all `nvr` Reals after each step into
+ * rec[k * nvr + j]. Returns 0, or -1 (a failed check) if a step fails. */
+int ft_run_steps(ft_test *t, ft_inst *in, double t0, double h, size_t n,
+                 const fmi2ValueReference *vr, size_t nvr, double *rec);
+
+#endif
