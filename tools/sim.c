@@ -164,7 +164,10 @@ static void fcm_logger(fmi2ComponentEnvironment env, fmi2String instanceName,
     if (e == NULL || e->debug || status >= fmi2Warning)
         fprintf(stderr, "[%s] %s\n", category ? category : "(no category)", buf);
     if (e != NULL && status >= fmi2Warning) {
-        snprintf(e->last, sizeof e->last, "%s", buf);
+        size_t n = strlen(buf);
+        if (n >= sizeof e->last) n = sizeof e->last - 1;
+        memcpy(e->last, buf, n);
+        e->last[n] = '\0';
         for (char *p = e->last; *p != '\0'; p++)
             if (*p == '\n' || *p == '\r') *p = ' ';
     }
