@@ -256,7 +256,7 @@ static int fcm_record(fcm_recorder *r, fcm_series *s, double t, char *err, size_
     return 0;
 }
 
-static int fcm_apply(const fcm_fmu *fmu, fmi2Component c, const fcm_assign *a,
+static int fcm_apply(const fcm_fmu *fmu, fmi2Component c, const fcm_assign *a, double t,
                      const fcm_log_env *log, char *err, size_t errlen)
 {
     const fcm_fmi2 *f = &fmu->fmi;
@@ -286,8 +286,8 @@ static int fcm_apply(const fcm_fmu *fmu, fmi2Component c, const fcm_assign *a,
     }
     }
     if (st > fmi2Warning) {
-        fcm_seterr(err, errlen, "%s of '%s' = %s returned %s before initialisation%s%s", fn,
-                   a->var->name, a->text, fcm_status_name(st), log->last[0] ? ": " : "",
+        fcm_seterr(err, errlen, "%s of '%s' = %s returned %s at t=%.9g (before initialisation)%s%s",
+                   fn, a->var->name, a->text, fcm_status_name(st), t, log->last[0] ? ": " : "",
                    log->last);
         return -1;
     }
@@ -400,7 +400,7 @@ int fcm_run(const fcm_fmu *fmu, const fcm_run_config *cfg, fcm_series *out, char
               "fmi2SetupExperiment", cfg->start);
     if (cfg->assign != NULL)
         for (size_t i = 0; i < cfg->assign->n; i++)
-            if (fcm_apply(fmu, c, &cfg->assign->items[i], &log, err, errlen) != 0)
+            if (fcm_apply(fmu, c, &cfg->assign->items[i], cfg->start, &log, err, errlen) != 0)
                 goto free_instance;
     double wall0 = fcm_now();
     FCM_CHECK(f->EnterInitializationMode(c), "fmi2EnterInitializationMode", cfg->start);

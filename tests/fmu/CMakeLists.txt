@@ -51,6 +51,25 @@ fc_cli_test(decay_heave_csv
   --json-finite period,amplitude --json-range amplitude:0.04:0.06
   --csv ${CMAKE_CURRENT_BINARY_DIR}/decay_heave.csv:401
   -- ${FOILCAT} decay --dof heave --json --out ${CMAKE_CURRENT_BINARY_DIR}/decay_heave.csv)
+fc_cli_test(decay_pitch_json
+  --json-finite period,natural_frequency,damping_ratio,amplitude --json-range amplitude:0.9:1.1
+  -- ${FOILCAT} decay --dof pitch --json)
+fc_cli_test(straight_speed
+  --json-range speed_mean:6.5:7.5 --json-range x_final:120:160 --json-range y_final:-5:5
+  -- ${FOILCAT} straight --speed 7 --stop-time 20 --json)
+fc_cli_test(straight_set_heading
+  --json-range y_final:80:120 --json-range x_final:-5:5
+  -- ${FOILCAT} straight --stop-time 20 --json --set initial.heading=1.5707963267948966)
+fc_cli_test(straight_csv
+  --json-finite speed_mean --csv ${CMAKE_CURRENT_BINARY_DIR}/straight.csv:1201
+  -- ${FOILCAT} straight --json --out ${CMAKE_CURRENT_BINARY_DIR}/straight.csv)
+fc_cli_test(bench_json
+  --json-has euler,rk4,cvode-bdf,cvode-adams,arkode-erk
+  -- ${FOILCAT} bench --json)
+fc_cli_test(bench_out_refused --fail "--out"
+  -- ${FOILCAT} bench --out ${CMAKE_CURRENT_BINARY_DIR}/bench.csv)
+fc_cli_test(unknown_option --fail "unknown option '--nosuch'"
+  -- ${FOILCAT} straight --nosuch 1)
 fc_cli_test(unknown_scenario --fail "unknown scenario 'nosuch'"
   -- ${FOILCAT} nosuch)
 fc_cli_test(unknown_set_name --fail "no\\.such\\.variable"

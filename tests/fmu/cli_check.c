@@ -9,6 +9,7 @@
  *   --json-finite K,K   expect exit 0 and stdout to be exactly one JSON object
  *                       whose members K are finite numbers
  *   --json-range K:LO:HI  ... and member K within [LO, HI]
+ *   --json-has K,K      ... and members K present (any type)
  *   --csv FILE:ROWS     expect FILE to be a CSV with a "time,..." header and
  *                       ROWS data rows of the same number of fields
  *
@@ -352,6 +353,8 @@ int main(int argc, char **argv)
     size_t n_finite = 0;
     const char *ranges[64];
     size_t n_ranges = 0;
+    const char *has[16];
+    size_t n_has = 0;
     const char *csvs[8];
     size_t n_csv = 0;
     int i = 1;
@@ -360,6 +363,7 @@ int main(int argc, char **argv)
         if (strcmp(argv[i], "--fail") == 0) fail_re = argv[++i];
         else if (strcmp(argv[i], "--json-finite") == 0 && n_finite < 64) finite[n_finite++] = argv[++i];
         else if (strcmp(argv[i], "--json-range") == 0 && n_ranges < 64) ranges[n_ranges++] = argv[++i];
+        else if (strcmp(argv[i], "--json-has") == 0 && n_has < 16) has[n_has++] = argv[++i];
         else if (strcmp(argv[i], "--csv") == 0 && n_csv < 8) csvs[n_csv++] = argv[++i];
         else {
             fprintf(stderr, "cli_check: unknown option %s\n", argv[i]);
@@ -441,7 +445,7 @@ int main(int argc, char **argv)
         failures++;
     }
 
-    if (n_finite > 0 || n_ranges > 0) {
+    if (n_finite > 0 || n_ranges > 0 || n_has > 0) {
         json j;
         memset(&j, 0, sizeof j);
         j.p = out.data;
@@ -468,6 +472,18 @@ int main(int argc, char **argv)
                 if (v == NULL || !num || !isfinite(*v)) {
                     printf("FAIL JSON member '%s' is %s\n", key,
                            v == NULL ? "missing" : "not a finite number");
+                    failures++;
+                }
+            }
+            free(list);
+        }
+        for (size_t k = 0; k < n_has; k++) {
+            char *list = strdup(has[k]);
+            char *save = NULL;
+            for (char *key = strtok_r(list, ",", &save); key; key = strtok_r(NULL, ",", &save)) {
+                int num = 0;
+                if (json_member(&j, key, &num) == NULL) {
+                    printf("FAIL JSON member '%s' is missing\n", key);
                     failures++;
                 }
             }

@@ -812,6 +812,54 @@ static void case_unsupported(ctx *x)
     ft_free(t, in);
 }
 
+static void case_discard(ctx *x)
+{
+    ft_case(x->t, "divergence: fmi2Discard, fmi2Terminated true, fmi2LastSuccessfulTime");
+    const fcm_fmi2 *f = x->f;
+    ft_test *t = x->t;
+    /* explicit Euler with 1 s steps on the heave mode (period about 1 s)
+     * cannot stay bounded */
+    fmi2ValueReference vmode = ft_vr(x->fmu, "propulsion.mode", FCM_INTEGER);
+    fmi2ValueReference vmax = ft_vr(x->fmu, "solver.maxStep", FCM_REAL);
+    fmi2ValueReference vheave = ft_vr(x->fmu, "initial.heave", FCM_REAL);
+    fmi2Integer euler = 0, none = 0;
+    fmi2Real maxstep = 1.0, heave = 0.05, speed = 0.0;
+    ft_inst *in = NEW(x->fmu);
+    FT_STATUS(t, f->SetInteger(in->c, &x->solver, 1, &euler), fmi2OK, "fmi2SetInteger solver 0");
+    FT_STATUS(t, f->SetInteger(in->c, &vmode, 1, &none), fmi2OK, "fmi2SetInteger propulsion.mode");
+    FT_STATUS(t, f->SetReal(in->c, &vmax, 1, &maxstep), fmi2OK, "fmi2SetReal solver.maxStep 1");
+    FT_STATUS(t, f->SetReal(in->c, &vheave, 1, &heave), fmi2OK, "fmi2SetReal initial.heave");
+    FT_STATUS(t, f->SetReal(in->c, &x->initial_speed, 1, &speed), fmi2OK,
+              "fmi2SetReal initial.speed");
+    if (ft_init(t, in, 1000.0) == 0) {
+        fmi2Status st = fmi2OK;
+        double tk = 0.0;
+        for (int k = 0; k < 1000 && st == fmi2OK; k++) {
+            tk = (double)k;
+            st = f->DoStep(in->c, tk, 1.0, fmi2True);
+        }
+        FT_STATUS(t, st, fmi2Discard, "fmi2DoStep of a diverging run");
+        if (st == fmi2Discard) {
+            fmi2Boolean term = fmi2False;
+            fmi2Real last = NAN;
+            FT_STATUS(t, f->GetBooleanStatus(in->c, fmi2Terminated, &term), fmi2OK,
+                      "fmi2GetBooleanStatus(fmi2Terminated)");
+            FT_CHECK(t, term == fmi2True, "fmi2Terminated is false after fmi2Discard");
+            FT_STATUS(t, f->GetRealStatus(in->c, fmi2LastSuccessfulTime, &last), fmi2OK,
+                      "fmi2GetRealStatus(fmi2LastSuccessfulTime)");
+            FT_CHECK(t, last >= tk && last <= tk + 1.0,
+                     "fmi2LastSuccessfulTime %g is not within the failed step [%g, %g]", last, tk,
+                     tk + 1.0);
+            fmi2Real xr = NAN;
+            FT_STATUS(t, f->GetReal(in->c, &x->x, 1, &xr), fmi2OK, "fmi2GetReal after fmi2Discard");
+            FT_STATUS(t, f->DoStep(in->c, tk + 1.0, 1.0, fmi2True), fmi2Error,
+                      "fmi2DoStep after fmi2Discard");
+            FT_STATUS(t, f->Terminate(in->c), fmi2OK, "fmi2Terminate after fmi2Discard");
+        }
+    }
+    ft_free(t, in);
+}
+
 static void case_logging_flag(ctx *x)
 {
     ft_case(x->t, "logging off: no fmi2OK messages; messages as \"%s\" under 2048 chars");
@@ -871,6 +919,7 @@ int main(int argc, char **argv)
     case_reset(&x);
     case_deserialize(&x);
     case_unsupported(&x);
+    case_discard(&x);
     case_logging_flag(&x);
 
     fcm_close(fmu);
