@@ -463,7 +463,7 @@ static int fcm_parse_variable(xmlNodePtr sv, fcm_variable *v, const char *md, ch
     long line = xmlGetLineNo(sv);
     v->name = fcm_attr(sv, "name");
     if (v->name == NULL) {
-        fcm_seterr(err, errlen, "%s:%ld: ScalarVariable without a name", md, line);
+        fcm_seterr(err, errlen, "%s, line %ld: ScalarVariable without a name", md, line);
         return -1;
     }
     v->description = fcm_attr(sv, "description");
@@ -472,7 +472,7 @@ static int fcm_parse_variable(xmlNodePtr sv, fcm_variable *v, const char *md, ch
     long vr = 0;
     int rc = fcm_parse_int(s, 0, (long)UINT_MAX > LONG_MAX ? LONG_MAX : (long)UINT_MAX, &vr);
     if (rc != 0)
-        fcm_seterr(err, errlen, "%s:%ld: ScalarVariable '%s': valueReference '%s' is not an "
+        fcm_seterr(err, errlen, "%s, line %ld: ScalarVariable '%s': valueReference '%s' is not an "
                    "unsigned integer", md, line, v->name, s ? s : "(missing)");
     free(s);
     if (rc != 0) return -1;
@@ -481,7 +481,7 @@ static int fcm_parse_variable(xmlNodePtr sv, fcm_variable *v, const char *md, ch
     s = fcm_attr(sv, "causality");
     rc = fcm_parse_causality(s, &v->causality);
     if (rc != 0)
-        fcm_seterr(err, errlen, "%s:%ld: ScalarVariable '%s': unknown causality '%s'", md,
+        fcm_seterr(err, errlen, "%s, line %ld: ScalarVariable '%s': unknown causality '%s'", md,
                    line, v->name, s);
     free(s);
     if (rc != 0) return -1;
@@ -489,7 +489,7 @@ static int fcm_parse_variable(xmlNodePtr sv, fcm_variable *v, const char *md, ch
     s = fcm_attr(sv, "variability");
     rc = fcm_parse_variability(s, &v->variability);
     if (rc != 0)
-        fcm_seterr(err, errlen, "%s:%ld: ScalarVariable '%s': unknown variability '%s'", md,
+        fcm_seterr(err, errlen, "%s, line %ld: ScalarVariable '%s': unknown variability '%s'", md,
                    line, v->name, s);
     free(s);
     if (rc != 0) return -1;
@@ -504,7 +504,7 @@ static int fcm_parse_variable(xmlNodePtr sv, fcm_variable *v, const char *md, ch
         else if (xmlStrcmp(c->name, BAD_CAST "String") == 0) v->type = FCM_STRING, t = c;
     }
     if (t == NULL) {
-        fcm_seterr(err, errlen, "%s:%ld: ScalarVariable '%s' has no Real, Integer, Boolean, "
+        fcm_seterr(err, errlen, "%s, line %ld: ScalarVariable '%s' has no Real, Integer, Boolean, "
                    "String or Enumeration element", md, line, v->name);
         return -1;
     }
@@ -532,7 +532,7 @@ static int fcm_parse_variable(xmlNodePtr sv, fcm_variable *v, const char *md, ch
             break;
         }
         if (rc != 0)
-            fcm_seterr(err, errlen, "%s:%ld: ScalarVariable '%s': start '%s' is not a valid %s",
+            fcm_seterr(err, errlen, "%s, line %ld: ScalarVariable '%s': start '%s' is not a valid %s",
                        md, line, v->name, s, fcm_type_name(v->type));
         free(s);
         if (rc != 0) return -1;
@@ -545,7 +545,7 @@ static int fcm_parse_variable(xmlNodePtr sv, fcm_variable *v, const char *md, ch
             double d = 0.0;
             rc = fcm_parse_double(s, &d);
             if (rc != 0)
-                fcm_seterr(err, errlen, "%s:%ld: ScalarVariable '%s': %s '%s' is not a number",
+                fcm_seterr(err, errlen, "%s, line %ld: ScalarVariable '%s': %s '%s' is not a number",
                            md, line, v->name, lim[k], s);
             free(s);
             if (rc != 0) return -1;
@@ -558,22 +558,32 @@ static int fcm_parse_variable(xmlNodePtr sv, fcm_variable *v, const char *md, ch
 
 static int fcm_parse_model_description(fcm_fmu *fmu, char *err, size_t errlen)
 {
-    char *md = fcm_concat(fmu->dir, "/modelDescription.xml", NULL, NULL);
-    if (md == NULL) {
+    char *file = fcm_concat(fmu->dir, "/modelDescription.xml", NULL, NULL);
+    char *md = fcm_concat("modelDescription.xml of '", fmu->path, "'", NULL); /* for messages */
+    if (file == NULL || md == NULL) {
+        free(md);
+        free(file);
         fcm_seterr(err, errlen, "out of memory");
         return -1;
     }
-    xmlDocPtr doc = xmlReadFile(md, NULL, XML_PARSE_NONET | XML_PARSE_NOERROR |
-                                              XML_PARSE_NOWARNING);
+    struct stat st;
+    if (stat(file, &st) != 0) {
+        fcm_seterr(err, errlen, "FMU '%s' has no modelDescription.xml", fmu->path);
+        free(md);
+        free(file);
+        return -1;
+    }
+    xmlDocPtr doc = xmlReadFile(file, NULL, XML_PARSE_NONET | XML_PARSE_NOERROR |
+                                                XML_PARSE_NOWARNING);
     if (doc == NULL) {
         const xmlError *e = xmlGetLastError();
         char msg[512];
         snprintf(msg, sizeof msg, "%s", (e && e->message) ? e->message : "unknown error");
         size_t n = strlen(msg);
         while (n > 0 && (msg[n - 1] == '\n' || msg[n - 1] == ' ')) msg[--n] = '\0';
-        fcm_seterr(err, errlen, "cannot read modelDescription.xml of '%s': line %d: %s",
-                   fmu->path, e ? e->line : 0, msg);
+        fcm_seterr(err, errlen, "cannot read %s: line %d: %s", md, e ? e->line : 0, msg);
         free(md);
+        free(file);
         return -1;
     }
     int rc = -1;
@@ -645,7 +655,7 @@ static int fcm_parse_model_description(fcm_fmu *fmu, char *err, size_t errlen)
         if (fcm_parse_variable(c, v, md, err, errlen) != 0) goto done;
         for (size_t k = 0; k + 1 < fmu->n_variables; k++)
             if (strcmp(fmu->variables[k].name, v->name) == 0) {
-                fcm_seterr(err, errlen, "%s:%ld: ScalarVariable name '%s' appears twice", md,
+                fcm_seterr(err, errlen, "%s, line %ld: ScalarVariable name '%s' appears twice", md,
                            xmlGetLineNo(c), v->name);
                 goto done;
             }
@@ -654,6 +664,7 @@ static int fcm_parse_model_description(fcm_fmu *fmu, char *err, size_t errlen)
 done:
     xmlFreeDoc(doc);
     free(md);
+    free(file);
     return rc;
 }
 
