@@ -117,6 +117,8 @@ typedef struct {
 
     fc_Config cfg;        /* loaded from configName */
     fc_Config cfgDefault; /* the start value's configuration, for fmi2Reset */
+    fc_Hull *hull;        /* mesh and equilibrium of cfg */
+    fc_Hull *hullDefault; /* those of cfgDefault (hull == hullDefault until config changes) */
     fc_Model *model;
     bool modelStale;      /* a parameter changed since the model was built */
 
@@ -261,7 +263,8 @@ static bool resolveConfig(const Instance *I, const char *name, char *out, size_t
     return n > 0 && (size_t)n < outSize;
 }
 
-static bool loadConfig(Instance *I, const char *name, fc_Config *cfg)
+/* Reads and checks a configuration and its hull mesh; nothing changes on failure. */
+static bool loadConfig(Instance *I, const char *name, fc_Config *cfg, fc_Hull **hull)
 {
     char path[FC_PATH_MAX], err[FC_MESSAGE_MAX];
     if (!name || !name[0]) {
@@ -277,7 +280,20 @@ static bool loadConfig(Instance *I, const char *name, fc_Config *cfg)
         logMessage(I, fmi2Error, "config: %s", err);
         return false;
     }
+    *hull = fc_HullCreate(cfg, err, sizeof err);
+    if (!*hull) {
+        logMessage(I, fmi2Error, "config: %s: hull: %s", path, err);
+        return false;
+    }
     return true;
+}
+
+/* Makes (cfg, hull) the instance's configuration. */
+static void useConfig(Instance *I, const fc_Config *cfg, fc_Hull *hull)
+{
+    if (I->hull != I->hullDefault) fc_HullDestroy(I->hull);
+    I->hull = hull;
+    I->cfg = *cfg;
 }
 
 /* ------------------------------------------------------------- values */
@@ -418,7 +434,7 @@ static bool buildModel(Instance *I)
 {
     char err[FC_MESSAGE_MAX];
     destroyModel(I);
-    I->model = fc_ModelCreate(&I->cfg, &I->def, &I->in, I->startTime, err, sizeof err);
+    I->model = fc_ModelCreate(&I->cfg, I->hull, &I->def, &I->in, I->startTime, err, sizeof err);
     if (!I->model) {
         logMessage(I, fmi2Error, "cannot build the model: %s", err);
         return false;
@@ -482,6 +498,8 @@ static void freeInstance(Instance *I)
 {
     if (!I) return;
     destroyModel(I);
+    if (I->hull != I->hullDefault) fc_HullDestroy(I->hull);
+    fc_HullDestroy(I->hullDefault);
     free(I->instanceName);
     free(I);
 }
@@ -534,10 +552,11 @@ fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2Str
 
     xmlInitParser(); /* idempotent; never cleaned up, the importer may use libxml2 too */
     applyStartValues(I);
-    if (!loadConfig(I, I->configName, &I->cfg)) {
+    if (!loadConfig(I, I->configName, &I->cfg, &I->hullDefault)) {
         freeInstance(I);
         return NULL; /* loadConfig logged the reason */
     }
+    I->hull = I->hullDefault;
     I->cfgDefault = I->cfg;
     I->modelStale = true;
     return I;
@@ -600,7 +619,7 @@ fmi2Status fmi2Reset(fmi2Component c)
     CHECK("fmi2Reset", MASK_Reset);
     destroyModel(I);
     applyStartValues(I);
-    I->cfg = I->cfgDefault;
+    useConfig(I, &I->cfgDefault, I->hullDefault);
     I->modelStale = true;
     I->startTime = I->time = 0.0;
     I->stopTimeDefined = false;
@@ -739,16 +758,18 @@ fmi2Status fmi2SetString(fmi2Component c, const fmi2ValueReference vr[], size_t 
         /* the configuration is read and checked now: a bad file is refused
          * here and the previous configuration stays */
         fc_Config *cfg = malloc(sizeof *cfg);
+        fc_Hull *hull = NULL;
         if (!cfg) {
             logMessage(I, fmi2Error, "fmi2SetString: out of memory");
             return fmi2Error;
         }
-        if (!loadConfig(I, value[k], cfg)) {
+        if (!loadConfig(I, value[k], cfg, &hull)) {
             free(cfg);
             logMessage(I, fmi2Error, "fmi2SetString: config: kept '%s'", I->configName);
             return fmi2Error;
         }
-        I->cfg = *cfg;
+        destroyModel(I); /* it borrows the hull about to be replaced */
+        useConfig(I, cfg, hull);
         free(cfg);
         snprintf(I->configName, sizeof I->configName, "%s", value[k]);
         afterSet(I, vr[k]);
@@ -947,9 +968,10 @@ static fmi2Status restoreSnapshot(Instance *I, const Snapshot *s)
         return fmi2Error;
     }
     fc_Config *cfg = NULL;
+    fc_Hull *hull = NULL;
     if (strcmp(s->configName, I->configName) != 0) {
         cfg = malloc(sizeof *cfg);
-        if (!cfg || !loadConfig(I, s->configName, cfg)) {
+        if (!cfg || !loadConfig(I, s->configName, cfg, &hull)) {
             free(cfg);
             logMessage(I, fmi2Error, "fmi2SetFMUstate: cannot load the state's configuration '%s'", s->configName);
             return fmi2Error;
@@ -958,7 +980,8 @@ static fmi2Status restoreSnapshot(Instance *I, const Snapshot *s)
     bool rebuild = !I->model || I->modelStale || !sameDef(&I->def, &s->def) || cfg || I->startTime != s->startTime;
     fc_Logger logger = I->def.logger;
     if (cfg) {
-        I->cfg = *cfg;
+        destroyModel(I); /* it borrows the hull about to be replaced */
+        useConfig(I, cfg, hull);
         snprintf(I->configName, sizeof I->configName, "%s", s->configName);
         free(cfg);
     }

@@ -16,17 +16,22 @@
     <waterDensity unit="kg/m3">1025</waterDensity>   <!-- data.md Environment: sea water -->
     <airDensity unit="kg/m3">1.225</airDensity>      <!-- data.md Environment -->
     <gravity unit="m/s2">9.81</gravity>              <!-- data.md Environment -->
+    <waterDepth unit="m">0</waterDepth>              <!-- 0: infinitely deep water (the paper's open sea) -->
   </environment>
+
+  <!-- The hull: two closed demihulls written by tools/hullgen.c, which chooses
+       their waterline beam so that the 2370 kg yacht floats at T = 0.22 m
+       and level. The hydrostatics, the equilibrium, the linear stiffness and
+       the wetted surface S_w0 all come from this mesh. A relative path is
+       taken from this file's folder. -->
+  <mesh>
+    <file>hull.stl</file>
+  </mesh>
 
   <dimensions>
     <length unit="m">13.45</length>                  <!-- Table 2: LOA, the reference length L -->
     <width unit="m">8.47</width>                     <!-- Table 2: overall width -->
     <draft unit="m">0.22</draft>                     <!-- Table 2: draft T of the bare hull, the foiling boundary -->
-    <!-- estimate: two demihulls of 13.0 m waterline length, 0.87 m waterline
-         beam, 0.22 m draft: girth (0.87 + 2 x 0.22) x 13.0 x 0.8 (round
-         bilge, fine ends) x 2 hulls = 27 m2. Replaced by the mesh value with
-         the hull mesh. -->
-    <wettedSurface unit="m2">27.0</wettedSurface>
   </dimensions>
 
   <!-- Mass components: each a mass at its CoG with its inertia about that CoG.
@@ -79,24 +84,6 @@
     <pitch unit="kg.m2">53.4e3</pitch>               <!-- 0.8 Iy -->
     <yaw unit="kg.m2">116.9e3</yaw>                  <!-- 1.7 Iz -->
   </addedMass>
-
-  <!-- Linear hydrostatics about equilibrium. estimate, from the demihulls of
-       the wetted-surface estimate (waterline coefficient 0.70, so a
-       waterplane of 2 x 0.70 x 13.0 x 0.87 = 15.83 m2, centre of flotation
-       at x = 6.30 m) and the composite G (x 6.54 m, z 1.91 m):
-       C33 = rho g Awp; C44 = rho g V GM_T with the transverse waterplane
-       inertia Awp (7.6 m / 2)^2 = 228.6 m4, GM_T = 96.9 m;
-       C55 = rho g V GM_L with the longitudinal inertia 2 x 0.055 b L^3 =
-       210 m4 (coefficient 0.055 between a diamond's 0.021 and a rectangle's
-       0.083), GM_L = 88.9 m; C35 = -rho g Awp (x_F - x_G). The hull mesh
-       will compute these. -->
-  <hydrostatics>
-    <heaveStiffness unit="N/m">159.2e3</heaveStiffness>
-    <rollStiffness unit="N.m/rad">2.253e6</rollStiffness>
-    <pitchStiffness unit="N.m/rad">2.068e6</pitchStiffness>
-    <heavePitchCoupling unit="N/rad">38.6e3</heavePitchCoupling>
-    <equilibriumPitch unit="rad">0</equilibriumPitch>
-  </hydrostatics>
 
   <!-- (H 18) B1 = 2 zeta sqrt(C M) from the damping ratios of data.md
        (catamaran defaults); quadratic terms zero until decay data exist

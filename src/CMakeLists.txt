@@ -5,13 +5,17 @@ add_library(foilcat_model STATIC
   controllers.c
   damping.c
   frames.c
+  froudekrylov.c
   gravity.c
+  hull.c
   hydrostatics.c
   integrator.c
   log.c
   mass.c
   model.c
   propulsion.c
-  rigidbody.c)
+  rigidbody.c
+  stl.c
+  waves.c)
 target_include_directories(foilcat_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(foilcat_model PUBLIC LibXml2::LibXml2 fc_sundials m)

@@ -16,18 +16,19 @@
 
 #define DEG (3.14159265358979323846 / 180.0)
 
-typedef enum { LEAF_NUMBER, LEAF_BOOLEAN } LeafKind;
+typedef enum { LEAF_NUMBER, LEAF_BOOLEAN, LEAF_PATH } LeafKind;
 
 typedef struct {
     const char *path;  /* below the root <yacht>, '/'-separated */
     LeafKind kind;
     const char *unit;  /* canonical unit of the value stored */
     double min, max;   /* accepted range, in the canonical unit */
-    size_t offset;     /* into fc_Config: a double, or a bool for LEAF_BOOLEAN */
+    size_t offset;     /* into fc_Config: a double, a bool (LEAF_BOOLEAN) or a char[FC_PATH_MAX] (LEAF_PATH) */
 } Leaf;
 
 #define NUM(path, unit, lo, hi, member) {path, LEAF_NUMBER, unit, lo, hi, offsetof(fc_Config, member)}
 #define BOOL(path, member) {path, LEAF_BOOLEAN, NULL, 0, 0, offsetof(fc_Config, member)}
+#define PATH(path, member) {path, LEAF_PATH, NULL, 0, 0, offsetof(fc_Config, member)}
 #define COMPONENT(name, id)                                                                    \
     NUM(name "/mass", "kg", 0.0, 1e6, component[id].mass),                                   \
     NUM(name "/x", "m", -100.0, 100.0, component[id].cg[0]),                                 \
@@ -50,10 +51,11 @@ static const Leaf SCHEMA[] = {
     NUM("environment/waterDensity", "kg/m3", 900.0, 1100.0, env.waterDensity),
     NUM("environment/airDensity", "kg/m3", 0.5, 2.0, env.airDensity),
     NUM("environment/gravity", "m/s2", 9.0, 10.5, env.gravity),
+    NUM("environment/waterDepth", "m", 0.0, 1e5, env.waterDepth),
+    PATH("mesh/file", meshFile),
     NUM("dimensions/length", "m", 1.0, 100.0, length),
     NUM("dimensions/width", "m", 0.1, 100.0, width),
     NUM("dimensions/draft", "m", 0.01, 10.0, draft),
-    NUM("dimensions/wettedSurface", "m2", 0.01, 10000.0, wettedSurfaceRest),
     COMPONENT("hull", FC_COMPONENT_HULL),
     COMPONENT("wing", FC_COMPONENT_WING),
     COMPONENT("crew", FC_COMPONENT_CREW),
@@ -64,11 +66,6 @@ static const Leaf SCHEMA[] = {
     NUM("addedMass/roll", "kg.m2", 0.0, 1e9, addedMass[3]),
     NUM("addedMass/pitch", "kg.m2", 0.0, 1e9, addedMass[4]),
     NUM("addedMass/yaw", "kg.m2", 0.0, 1e9, addedMass[5]),
-    NUM("hydrostatics/heaveStiffness", "N/m", 1.0, 1e10, linear.heave),
-    NUM("hydrostatics/rollStiffness", "N.m/rad", 1.0, 1e12, linear.roll),
-    NUM("hydrostatics/pitchStiffness", "N.m/rad", 1.0, 1e12, linear.pitch),
-    NUM("hydrostatics/heavePitchCoupling", "N/rad", -1e11, 1e11, linear.heavePitch),
-    NUM("hydrostatics/equilibriumPitch", "rad", -0.2, 0.2, linear.equilibriumPitch),
     NUM("damping/heaveRatio", "1", 0.0, 10.0, damping.ratio[0]),
     NUM("damping/rollRatio", "1", 0.0, 10.0, damping.ratio[1]),
     NUM("damping/pitchRatio", "1", 0.0, 10.0, damping.ratio[2]),
@@ -143,7 +140,7 @@ static bool parseLeaf(LoadCtx *ctx, xmlNode *node, const Leaf *leaf)
     bool ok = false;
     const char *s = text ? (const char *)text : "";
     while (*s == ' ' || *s == '\t' || *s == '\n' || *s == '\r') s++;
-    char value[128];
+    char value[FC_PATH_MAX];
     size_t len = strlen(s);
     while (len > 0 && (s[len - 1] == ' ' || s[len - 1] == '\t' || s[len - 1] == '\n' || s[len - 1] == '\r'))
         len--;
@@ -151,6 +148,26 @@ static bool parseLeaf(LoadCtx *ctx, xmlNode *node, const Leaf *leaf)
     memcpy(value, s, len);
     value[len] = '\0';
 
+    if (leaf->kind == LEAF_PATH) {
+        /* a relative path is taken from the configuration file's folder */
+        char *dst = (char *)ctx->cfg + leaf->offset;
+        const char *slash = strrchr(ctx->file, '/');
+        int n;
+        if (value[0] == '\0') {
+            fc_SetError(ctx->err, ctx->errSize, "%s:%ld: element <%s> is empty", ctx->file, line, leaf->path);
+            goto done;
+        }
+        if (value[0] == '/' || !slash)
+            n = snprintf(dst, FC_PATH_MAX, "%s", value);
+        else
+            n = snprintf(dst, FC_PATH_MAX, "%.*s/%s", (int)(slash - ctx->file), ctx->file, value);
+        if (n < 0 || n >= FC_PATH_MAX) {
+            fc_SetError(ctx->err, ctx->errSize, "%s:%ld: element <%s>: path too long", ctx->file, line, leaf->path);
+            goto done;
+        }
+        ok = true;
+        goto done;
+    }
     if (leaf->kind == LEAF_BOOLEAN) {
         bool b;
         if (strcmp(value, "true") == 0)

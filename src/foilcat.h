@@ -109,11 +109,13 @@ typedef struct {
     double waterDensity; /* rho [kg/m^3] */
     double airDensity;   /* rho_air [kg/m^3] */
     double gravity;      /* g [m/s^2] */
+    double waterDepth;   /* d [m]; 0 for infinitely deep water */
 } fc_Environment;
 
 /* Linear hydrostatics about static equilibrium (model.md 3.2): generalised
  * restoring forces Q = -C dq on q = (z, phi, theta), with the coupling
- * C_z_theta = C_theta_z. */
+ * C_z_theta = C_theta_z. Computed from the hull mesh at equilibrium; set by
+ * hand only for a model built without a mesh (tests). */
 typedef struct {
     double heave;              /* C33 [N/m] */
     double roll;               /* C44 [N.m/rad] */
@@ -129,13 +131,16 @@ typedef struct {
     bool wettedWeighting; /* [ext] scale by S_w/S_w0 */
 } fc_Damping;
 
+#define FC_PATH_MAX 4096
+
 typedef struct {
-    char source[512]; /* file the configuration came from, for messages */
+    char source[FC_PATH_MAX];   /* file the configuration came from, for messages */
+    char meshFile[FC_PATH_MAX]; /* hull mesh (STL), resolved against the configuration's folder */
     fc_Environment env;
     double length;     /* LOA [m], the reference length L */
     double width;      /* overall width [m] */
     double draft;      /* T [m], also the foiling boundary */
-    double wettedSurfaceRest; /* S_w0 [m^2] at static equilibrium */
+    double wettedSurfaceRest; /* S_w0 [m^2]: from the mesh; set by hand only without one */
     fc_MassComponent component[FC_COMPONENT_COUNT];
     bool addedMassEnabled;  /* [ext] */
     double addedMass[6];    /* diagonal: kg, kg, kg, kg m^2, kg m^2, kg m^2 */
@@ -247,9 +252,21 @@ typedef struct {
 
 typedef struct fc_Model fc_Model;
 
+/* The hull: mesh, hierarchy and static equilibrium (hull.h). Read-only once
+ * built: several models, also in other threads, may share one. */
+typedef struct fc_Hull fc_Hull;
+
+/* Loads cfg->meshFile and solves the static equilibrium for the
+ * configuration's mass. NULL with a message naming the file on failure. */
+fc_Hull *fc_HullCreate(const fc_Config *cfg, char *err, size_t errSize);
+void fc_HullDestroy(fc_Hull *hull);
+
 /* Builds a model at t0 in static equilibrium plus the initial offsets of def.
- * Returns NULL with a message in err on a bad configuration or parameter. */
-fc_Model *fc_ModelCreate(const fc_Config *cfg, const fc_ModelDef *def, const fc_Inputs *in,
+ * `hull` (borrowed, must outlive the model) gives the hydrostatics and the
+ * equilibrium; NULL builds a model with the linear hydrostatics of
+ * cfg->linear about G's configured height (tests). Returns NULL with a
+ * message in err on a bad configuration or parameter. */
+fc_Model *fc_ModelCreate(const fc_Config *cfg, const fc_Hull *hull, const fc_ModelDef *def, const fc_Inputs *in,
                          double t0, char *err, size_t errSize);
 void fc_ModelDestroy(fc_Model *model);
 

@@ -1,6 +1,10 @@
-/* foilcat: hydrostatics (H 12-17, model.md 3.2). This file holds the linear
- * model; the nonlinear mesh integration comes with the hull mesh. */
+/* foilcat: hydrostatics (H 12-17, 39, model.md 3.2): the linear model about
+ * equilibrium, and the nonlinear integration of the pressure over the
+ * instantaneous wetted part of the hull mesh. */
+#include <string.h>
+
 #include "fc_internal.h"
+#include "hull.h"
 
 /* Linear restoring about equilibrium: q = (z, phi, theta), dq = q - q_eq,
  * Q = -C dq with C = [[C33, 0, C35], [0, C44, 0], [C35, 0, C55]] (units N/m,
@@ -34,4 +38,240 @@ double fc_HydrostaticsLinearEnergy(const fc_LinearHydrostatics *c, double zEq, c
     double dz = eta[2] - zEq, phi = eta[3], dth = eta[4] - c->equilibriumPitch;
     return 0.5 * (c->heave * dz * dz + c->roll * phi * phi + c->pitch * dth * dth) +
            c->heavePitch * dz * dth;
+}
+
+/* ------------------------------------------------------------ nonlinear */
+
+/* Everything one evaluation needs while walking the hierarchy. */
+typedef struct {
+    const fc_Hull *hull;
+    const fc_Pose *pose;
+    const fc_Waves *waves;
+    double rho, g, t;
+    bool fk;
+    double k[3]; /* earth z axis in B: z_E(r) = Z + k . r */
+    fc_HydroWorkspace *ws;
+    fc_HydroResult *out;
+} Pass;
+
+/* Depth below the local surface of vertex i, computed once per evaluation. */
+static double vertexDepth(Pass *ps, int i)
+{
+    fc_HydroWorkspace *ws = ps->ws;
+    if (ws->stamp[i] != ws->stampNow) {
+        const double *v = ps->hull->mesh.vert[i];
+        double e[3];
+        fc_MatVec(&ps->pose->R, v, e);
+        for (int j = 0; j < 3; j++) ws->pos[i][j] = ps->pose->X[j] + e[j];
+        double eta = fc_WaveElevation(ps->waves, ws->pos[i][0], ws->pos[i][1], ps->t);
+        ws->depth[i] = ws->pos[i][2] - eta;
+        ws->stamp[i] = ws->stampNow;
+    }
+    return ws->depth[i];
+}
+
+/* Midpoint-of-edges rule on the wet sub-triangle (a, b, c) of a facet with
+ * unit normal n: exact for the linear hydrostatic pressure and its moment. */
+static void integrateTriangle(Pass *ps, const double a[3], const double b[3], const double c[3], const double n[3],
+                              int shell)
+{
+    double ab[3], ac[3], x[3];
+    for (int i = 0; i < 3; i++) ab[i] = b[i] - a[i], ac[i] = c[i] - a[i];
+    fc_Cross(ab, ac, x);
+    double area = 0.5 * sqrt(fc_Dot(x, x));
+    if (!(area > 0.0)) return;
+    ps->out->wetted += area;
+    ps->out->wettedShell[shell] += area;
+    const double Z = ps->pose->X[2], w = area / 3.0;
+    const double nw[3] = {n[0] * w, n[1] * w, n[2] * w};
+    double m[3][3];
+    for (int i = 0; i < 3; i++) {
+        m[0][i] = 0.5 * (a[i] + b[i]);
+        m[1][i] = 0.5 * (b[i] + c[i]);
+        m[2][i] = 0.5 * (c[i] + a[i]);
+    }
+    fc_Wrench *hs = &ps->out->hydrostatic;
+    for (int q = 0; q < 3; q++) {
+        double p = -ps->rho * ps->g * (Z + fc_Dot(ps->k, m[q])); /* (H 15) [Pa] */
+        double dF[3] = {-p * nw[0], -p * nw[1], -p * nw[2]}, dM[3];
+        fc_Cross(m[q], dF, dM);
+        for (int i = 0; i < 3; i++) hs->f[i] += dF[i], hs->f[3 + i] += dM[i];
+        if (ps->fk) fc_FroudeKrylovAccumulate(ps->waves, ps->rho, ps->pose, ps->t, m[q], nw, &ps->out->froudeKrylov);
+    }
+}
+
+static void lerp(const double a[3], const double b[3], double sa, double sb, double out[3])
+{
+    double s = sa / (sa - sb); /* where the depth, linear along the edge, is zero */
+    for (int i = 0; i < 3; i++) out[i] = a[i] + s * (b[i] - a[i]);
+}
+
+/* What receives the wet sub-triangles of a facet with unit normal n. */
+typedef void SubTriangleFn(void *ctx, const double a[3], const double b[3], const double c[3], const double n[3],
+                           int shell);
+
+static void hydroSink(void *ctx, const double a[3], const double b[3], const double c[3], const double n[3],
+                      int shell)
+{
+    integrateTriangle(ctx, a, b, c, n, shell);
+}
+
+/* Exact clipping of a facet (vertices v, depths s below the local surface,
+ * linear along the edges) at the free surface ("immersed surface capture"):
+ * a vertex is wet when its depth is negative; a vertex exactly on the
+ * surface bounds the wet part without adding to it. Cases: 0 wet vertices,
+ * nothing; 3, the whole facet; 1, the corner triangle; 2, the quadrilateral
+ * cut into two triangles. */
+static void clipFacet(const double *v[3], const double s[3], const double n[3], int shell, SubTriangleFn *sink,
+                      void *ctx)
+{
+    int wet = (s[0] < 0.0) + (s[1] < 0.0) + (s[2] < 0.0);
+    if (wet == 0) return;
+    if (wet == 3) {
+        sink(ctx, v[0], v[1], v[2], n, shell);
+        return;
+    }
+    /* vertex i0 is the odd one out: the single wet vertex (wet == 1) or the
+     * single dry one (wet == 2); the cyclic order, and so the orientation, is kept */
+    int i0 = 0;
+    for (int i = 0; i < 3; i++)
+        if ((s[i] < 0.0) == (wet == 1)) i0 = i;
+    int i1 = (i0 + 1) % 3, i2 = (i0 + 2) % 3;
+    double p01[3], p02[3];
+    lerp(v[i0], v[i1], s[i0], s[i1], p01);
+    lerp(v[i0], v[i2], s[i0], s[i2], p02);
+    if (wet == 1) {
+        sink(ctx, v[i0], p01, p02, n, shell);
+    } else {
+        sink(ctx, p01, v[i1], v[i2], n, shell);
+        sink(ctx, p01, v[i2], p02, n, shell);
+    }
+}
+
+static void clipTriangle(Pass *ps, int t)
+{
+    const fc_Mesh *mesh = &ps->hull->mesh;
+    const int *ix = mesh->tri[t];
+    const double *v[3] = {mesh->vert[ix[0]], mesh->vert[ix[1]], mesh->vert[ix[2]]};
+    const double s[3] = {vertexDepth(ps, ix[0]), vertexDepth(ps, ix[1]), vertexDepth(ps, ix[2])};
+    clipFacet(v, s, ps->hull->normal[t], mesh->shell[t], hydroSink, ps);
+}
+
+/* extreme z_E of a node's box: Z + sum of k_j times lo_j or hi_j */
+static void boxElevation(const double k[3], double Z, const fc_BvhNode *nd, double *zmin, double *zmax)
+{
+    double lo = Z, hi = Z;
+    for (int j = 0; j < 3; j++) {
+        double a = k[j] * nd->lo[j], b = k[j] * nd->hi[j];
+        lo += a < b ? a : b;
+        hi += a < b ? b : a;
+    }
+    *zmin = lo;
+    *zmax = hi;
+}
+
+static void addIntegrals(Pass *ps, int node)
+{
+    const fc_SurfaceIntegrals *si = &ps->hull->integral[node];
+    const double rg = ps->rho * ps->g, Z = ps->pose->X[2];
+    fc_Wrench *hs = &ps->out->hydrostatic;
+    for (int i = 0; i < 3; i++) {
+        hs->f[i] += rg * (Z * si->S1[i] + fc_Dot(si->S2[i], ps->k));
+        hs->f[3 + i] += rg * (Z * si->T1[i] + fc_Dot(si->P[i], ps->k));
+    }
+    ps->out->wetted += si->area;
+    const int ns = ps->hull->mesh.nshell;
+    for (int s = 0; s < ns; s++) ps->out->wettedShell[s] += ps->hull->shellArea[node * ns + s];
+}
+
+void fc_HydrostaticsNonlinear(const fc_Hull *hull, const fc_Pose *pose, const fc_Waves *waves, double rho, double g,
+                              double t, bool wantFK, fc_HydroWorkspace *ws, fc_HydroResult *out)
+{
+    memset(out, 0, sizeof *out);
+    Pass ps = {hull, pose, waves, rho, g, t, wantFK && waves->active,
+               {pose->R.m[2][0], pose->R.m[2][1], pose->R.m[2][2]}, ws, out};
+    if (++ws->stampNow == 0) { /* wrapped: clear the cache */
+        memset(ws->stamp, 0, (size_t)ws->nvert * sizeof *ws->stamp);
+        ws->stampNow = 1;
+    }
+    const double etaMin = waves->active ? waves->etaMin : 0.0, etaMax = waves->active ? waves->etaMax : 0.0;
+    int top = 0;
+    ws->stack[top++] = 0;
+    while (top > 0) {
+        int node = ws->stack[--top];
+        const fc_BvhNode *nd = &hull->node[node];
+        double zmin, zmax;
+        boxElevation(ps.k, pose->X[2], nd, &zmin, &zmax);
+        if (zmin >= etaMax) continue; /* dry whatever the surface does */
+        if (zmax < etaMin) {          /* wet whatever the surface does */
+            addIntegrals(&ps, node);
+            if (ps.fk)
+                for (int j = nd->first; j < nd->first + nd->count; j++) {
+                    int tr = hull->order[j];
+                    double w = hull->area[tr] / 3.0;
+                    const double *n = hull->normal[tr];
+                    const double nw[3] = {n[0] * w, n[1] * w, n[2] * w};
+                    for (int q = 0; q < 3; q++)
+                        fc_FroudeKrylovAccumulate(waves, rho, pose, t, hull->mid[tr][q], nw, &out->froudeKrylov);
+                }
+            continue;
+        }
+        if (nd->child[0] < 0) {
+            for (int j = nd->first; j < nd->first + nd->count; j++) clipTriangle(&ps, hull->order[j]);
+        } else {
+            ws->stack[top++] = nd->child[0];
+            ws->stack[top++] = nd->child[1];
+        }
+    }
+}
+
+/* ------------------------------------------------------ displaced volume */
+
+typedef struct {
+    const fc_Pose *pose;
+    double volume, moment[3]; /* integral of 1 and of (x, y, z)_E over the displaced volume */
+} VolumePass;
+
+/* Divergence theorem on the displaced volume closed by the calm waterplane
+ * z_E = 0, where these integrands vanish: V = int z n_z dA,
+ * int x dV = int x z n_z dA, int y dV = int y z n_z dA,
+ * int z dV = int z^2 / 2 n_z dA (E coordinates, outward n): quadratic, so the
+ * midpoint-of-edges rule is exact. */
+static void volumeSink(void *ctx, const double a[3], const double b[3], const double c[3], const double n[3],
+                       int shell)
+{
+    (void)shell;
+    VolumePass *vp = ctx;
+    double ab[3], ac[3], x[3], nE[3];
+    for (int i = 0; i < 3; i++) ab[i] = b[i] - a[i], ac[i] = c[i] - a[i];
+    fc_Cross(ab, ac, x);
+    double w = 0.5 * sqrt(fc_Dot(x, x)) / 3.0;
+    fc_MatVec(&vp->pose->R, n, nE);
+    const double *pts[3][2] = {{a, b}, {b, c}, {c, a}};
+    for (int q = 0; q < 3; q++) {
+        double m[3], e[3];
+        for (int i = 0; i < 3; i++) m[i] = 0.5 * (pts[q][0][i] + pts[q][1][i]);
+        fc_MatVec(&vp->pose->R, m, e);
+        for (int i = 0; i < 3; i++) e[i] += vp->pose->X[i];
+        double zn = e[2] * nE[2] * w;
+        vp->volume += zn;
+        vp->moment[0] += e[0] * zn;
+        vp->moment[1] += e[1] * zn;
+        vp->moment[2] += 0.5 * e[2] * zn;
+    }
+}
+
+void fc_DisplacedVolume(const fc_Hull *hull, const fc_Pose *pose, double *volume, double centroid[3])
+{
+    VolumePass vp = {pose, 0.0, {0, 0, 0}};
+    const fc_Mesh *mesh = &hull->mesh;
+    const double k[3] = {pose->R.m[2][0], pose->R.m[2][1], pose->R.m[2][2]};
+    for (int t = 0; t < mesh->ntri; t++) {
+        const int *ix = mesh->tri[t];
+        const double *v[3] = {mesh->vert[ix[0]], mesh->vert[ix[1]], mesh->vert[ix[2]]};
+        const double s[3] = {pose->X[2] + fc_Dot(k, v[0]), pose->X[2] + fc_Dot(k, v[1]), pose->X[2] + fc_Dot(k, v[2])};
+        clipFacet(v, s, hull->normal[t], mesh->shell[t], volumeSink, &vp);
+    }
+    *volume = vp.volume;
+    for (int i = 0; i < 3; i++) centroid[i] = vp.volume > 0.0 ? vp.moment[i] / vp.volume : 0.0;
 }

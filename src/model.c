@@ -4,6 +4,8 @@
 #include <string.h>
 
 #include "fc_internal.h"
+#include "hull.h"
+#include "waves.h"
 
 
 /* Attitudes beyond which the run is over: a capsize or a pitch-pole. */
@@ -13,6 +15,10 @@
 
 struct fc_Model {
     fc_Config cfg;
+    const fc_Hull *hull;    /* borrowed; NULL: linear hydrostatics of cfg.linear */
+    fc_HydroWorkspace *ws;  /* this model's scratch for the mesh integration */
+    fc_Waves waves;
+    double wettedRest;      /* S_w0 [m^2] */
     fc_ModelDef def;
     fc_Inputs in;
     fc_ControllerSwitches sw;
@@ -36,7 +42,7 @@ fc_ModelDef fc_DefaultModelDef(void)
 {
     fc_ModelDef d = {0};
     d.foils = FC_FOILS_NONE;
-    d.hydrostatics = FC_HYDROSTATICS_LINEAR;
+    d.hydrostatics = FC_HYDROSTATICS_NONLINEAR;
     d.solver = FC_SOLVER_CVODE_BDF;
     d.maxStep = 0.01;
     d.tolerance = 1e-6;
@@ -90,12 +96,27 @@ static int evaluate(const fc_Model *m, double t, const double *y, double *ydot, 
     fc_Wrench *w = ev->wrench;
     const double weight = m->mp.mass * m->cfg.env.gravity;
     w[FC_WRENCH_GRAVITY] = fc_Gravity(m->mp.mass, &m->cfg.env, &k);
-    w[FC_WRENCH_HYDROSTATIC] = fc_HydrostaticsLinear(&m->cfg.linear, weight, m->zEq, &k);
-    ev->wettedSurface = m->cfg.wettedSurfaceRest; /* linear mode: S_w = S_w0 */
-    double swRatio = ev->wettedSurface / m->cfg.wettedSurfaceRest;
+    const bool nonlinear = m->def.hydrostatics == FC_HYDROSTATICS_NONLINEAR;
+    if (m->hull && (nonlinear || m->waves.active)) {
+        /* the wetted surface under the instantaneous (wave) surface */
+        fc_Pose pose = {{eta[0], eta[1], eta[2]}, k.R};
+        fc_HydroResult hr;
+        fc_HydrostaticsNonlinear(m->hull, &pose, &m->waves, m->cfg.env.waterDensity, m->cfg.env.gravity, t, true,
+                                 m->ws, &hr);
+        if (nonlinear) {
+            w[FC_WRENCH_HYDROSTATIC] = hr.hydrostatic;
+            ev->wettedSurface = hr.wetted;
+        }
+        w[FC_WRENCH_FROUDEKRYLOV] = hr.froudeKrylov;
+    }
+    if (!nonlinear) {
+        w[FC_WRENCH_HYDROSTATIC] = fc_HydrostaticsLinear(&m->cfg.linear, weight, m->zEq, &k);
+        ev->wettedSurface = m->wettedRest; /* linear mode: S_w = S_w0 */
+    }
+    double swRatio = ev->wettedSurface / m->wettedRest;
     w[FC_WRENCH_DAMPING] = fc_DampingWrench(m->b1, m->cfg.damping.quadratic,
                                       m->cfg.damping.wettedWeighting ? swRatio : 1.0, &k);
-    /* hull, rudders, foils, sail and Froude-Krylov come with later releases */
+    /* hull, rudders, foils and sail come with later releases */
 
     fc_Wrench *total = &w[FC_WRENCH_TOTAL];
     for (int i = 0; i < FC_WRENCH_TOTAL; i++) fc_WrenchAdd(total, &w[i]);
@@ -149,9 +170,8 @@ static bool checkDef(const fc_ModelDef *d, char *err, size_t errSize)
                     d->foils);
         return false;
     }
-    if (d->hydrostatics != FC_HYDROSTATICS_LINEAR) {
-        fc_SetError(err, errSize, "hydrostatics = %d: the nonlinear mesh hydrostatics are not in this release; use 0",
-                    d->hydrostatics);
+    if (d->hydrostatics != FC_HYDROSTATICS_LINEAR && d->hydrostatics != FC_HYDROSTATICS_NONLINEAR) {
+        fc_SetError(err, errSize, "hydrostatics = %d is not one of 0 linear, 1 nonlinear", d->hydrostatics);
         return false;
     }
     if (d->propulsionMode < FC_PROPULSION_NONE || d->propulsionMode > FC_PROPULSION_SAIL) {
@@ -162,10 +182,6 @@ static bool checkDef(const fc_ModelDef *d, char *err, size_t errSize)
     if (d->propulsionMode == FC_PROPULSION_SAIL || d->wingController) {
         fc_SetError(err, errSize, "the wing sail and its controller are not modelled in this release "
                                   "(propulsion.mode 3, wing.controller)");
-        return false;
-    }
-    if (d->wavesHeight != 0.0) {
-        fc_SetError(err, errSize, "waves.height = %g: waves are not modelled in this release; use 0", d->wavesHeight);
         return false;
     }
     const double vals[] = {d->maxStep, d->tolerance, d->initialSpeed, d->initialHeading, d->initialHeave,
@@ -187,20 +203,54 @@ static bool checkDef(const fc_ModelDef *d, char *err, size_t errSize)
     return true;
 }
 
-fc_Model *fc_ModelCreate(const fc_Config *cfg, const fc_ModelDef *def, const fc_Inputs *in, double t0, char *err,
-                         size_t errSize)
+fc_Model *fc_ModelCreate(const fc_Config *cfg, const fc_Hull *hull, const fc_ModelDef *def, const fc_Inputs *in,
+                         double t0, char *err, size_t errSize)
 {
     if (!cfg || !def || !in || !isfinite(t0)) {
         fc_SetError(err, errSize, "fc_ModelCreate: missing configuration, parameters, inputs or start time");
         return NULL;
     }
     if (fc_ConfigValidate(cfg, err, errSize) != FC_OK || !checkDef(def, err, errSize)) return NULL;
+    if (!hull && def->hydrostatics == FC_HYDROSTATICS_NONLINEAR) {
+        fc_SetError(err, errSize, "%s: the nonlinear hydrostatics need a hull mesh", cfg->source);
+        return NULL;
+    }
+    if (!hull && !(cfg->linear.heave > 0.0 && cfg->linear.roll > 0.0 && cfg->linear.pitch > 0.0 &&
+                   cfg->wettedSurfaceRest > 0.0)) {
+        fc_SetError(err, errSize, "%s: without a hull mesh the linear stiffness and S_w0 must be given", cfg->source);
+        return NULL;
+    }
+    fc_Waves waves;
+    if (!fc_WavesInit(&waves, def->wavesHeight, def->wavesLength, def->wavesDirection, def->wavesPhase,
+                      cfg->env.waterDepth, cfg->env.gravity)) {
+        fc_SetError(err, errSize, "waves: height %g m and length %g m are not a regular wave below the breaking limit",
+                    def->wavesHeight, def->wavesLength);
+        return NULL;
+    }
+    if (waves.active && !hull) {
+        fc_SetError(err, errSize, "%s: waves need a hull mesh for their Froude-Krylov force", cfg->source);
+        return NULL;
+    }
     fc_Model *m = calloc(1, sizeof *m);
     if (!m) {
         fc_SetError(err, errSize, "out of memory creating the model");
         return NULL;
     }
     m->cfg = *cfg;
+    m->hull = hull;
+    m->waves = waves;
+    if (hull) {
+        m->cfg.linear = hull->linear;
+        m->wettedRest = hull->wettedRest;
+        m->ws = fc_HydroWorkspaceCreate(hull);
+        if (!m->ws) {
+            fc_SetError(err, errSize, "out of memory creating the model");
+            free(m);
+            return NULL;
+        }
+    } else {
+        m->wettedRest = cfg->wettedSurfaceRest;
+    }
     m->def = *def;
     m->in = *in;
     m->sw.rudderAutopilot = def->rudderAutopilot;
@@ -210,22 +260,23 @@ fc_Model *fc_ModelCreate(const fc_Config *cfg, const fc_ModelDef *def, const fc_
     double none[6] = {0};
     if (!fc_RigidBodyInit(&m->rb, &m->mp, cfg->addedMassEnabled ? cfg->addedMass : none)) {
         fc_SetError(err, errSize, "%s: the mass matrix is not positive definite", cfg->source);
-        free(m);
+        fc_ModelDestroy(m);
         return NULL;
     }
-    /* Positions in the configuration are from the calm waterline at rest, so
-     * G's elevation at equilibrium is its height there (linear mode). */
-    m->zEq = m->mp.cg[2];
+    /* G's elevation at static equilibrium: from the mesh, or (no mesh) its
+     * height above the configured waterline */
+    m->zEq = hull ? hull->zEq : m->mp.cg[2];
+    double rollEq = hull ? hull->rollEq : 0.0;
     /* (H 18) defaults: B1 = 2 zeta sqrt(C_ii M_ii) */
-    const double C[3] = {cfg->linear.heave, cfg->linear.roll, cfg->linear.pitch};
+    const double C[3] = {m->cfg.linear.heave, m->cfg.linear.roll, m->cfg.linear.pitch};
     const double M[3] = {m->rb.translational[2], m->rb.rotational.m[0][0], m->rb.rotational.m[1][1]};
     for (int i = 0; i < 3; i++) m->b1[i] = 2.0 * cfg->damping.ratio[i] * sqrt(C[i] * M[i]);
 
     m->t = t0;
     double *y = m->y;
     y[2] = m->zEq + def->initialHeave;
-    y[3] = def->initialRoll;
-    y[4] = cfg->linear.equilibriumPitch + def->initialPitch;
+    y[3] = rollEq + def->initialRoll;
+    y[4] = m->cfg.linear.equilibriumPitch + def->initialPitch;
     y[5] = def->initialHeading;
     y[6] = def->initialSpeed;
     /* actuators start at their commands: no start-up transient */
@@ -240,7 +291,7 @@ fc_Model *fc_ModelCreate(const fc_Config *cfg, const fc_ModelDef *def, const fc_
                              def->logger};
     m->integrator = fc_IntegratorCreate(&idef, err, errSize);
     if (!m->integrator) {
-        free(m);
+        fc_ModelDestroy(m);
         return NULL;
     }
     m->restart = true;
@@ -251,6 +302,7 @@ void fc_ModelDestroy(fc_Model *m)
 {
     if (!m) return;
     fc_IntegratorDestroy(m->integrator);
+    fc_HydroWorkspaceDestroy(m->ws);
     free(m);
 }
 
@@ -321,7 +373,7 @@ void fc_ModelOutputs(const fc_Model *m, fc_Outputs *out)
     out->tfoil = m->y[12 + FC_ACT_TFOIL];
     out->wing = m->y[12 + FC_ACT_WING];
     out->wettedSurface = ev.wettedSurface;
-    out->wettedSurfaceRatio = ev.wettedSurface / m->cfg.wettedSurfaceRest;
+    out->wettedSurfaceRatio = ev.wettedSurface / m->wettedRest;
     out->thrust = ev.thrust;
     memcpy(out->wrench, ev.wrench, sizeof out->wrench);
     out->rhsCount = m->rhsCount;

@@ -10,6 +10,10 @@
 
 #define PI 3.14159265358979323846
 
+/* The default yacht's masses and damping with a linear stiffness of its
+ * size, given here: these tests check the rigid body against the analytic
+ * linear oscillators of whatever stiffness the model is given (the mesh
+ * computes the real one, tested in test_hydrostatics). */
 static fc_Config loadConfig(void)
 {
     fc_Config cfg;
@@ -18,6 +22,8 @@ static fc_Config loadConfig(void)
         fprintf(stderr, "cannot load %s: %s\n", FC_TEST_CONFIG, err);
         exit(2);
     }
+    cfg.linear = (fc_LinearHydrostatics){159.2e3, 2.253e6, 2.068e6, 38.6e3, 0.0};
+    cfg.wettedSurfaceRest = 27.0;
     return cfg;
 }
 
@@ -27,6 +33,7 @@ static fc_ModelDef quietDef(int solver, double step)
     d.solver = solver;
     d.maxStep = step;
     d.tolerance = 1e-10;
+    d.hydrostatics = FC_HYDROSTATICS_LINEAR;
     d.propulsionMode = FC_PROPULSION_NONE;
     d.initialSpeed = 0.0;
     return d;
@@ -84,7 +91,7 @@ static void checkPeriod(fc_TestCounts *c, const fc_Config *cfg, fc_ModelDef d, i
 {
     fc_Inputs in = fc_DefaultInputs();
     char err[1024];
-    fc_Model *m = fc_ModelCreate(cfg, &d, &in, 0.0, err, sizeof err);
+    fc_Model *m = fc_ModelCreate(cfg, NULL, &d, &in, 0.0, err, sizeof err);
     CHECK_TRUE(c, m != NULL, "%s", err);
     if (!m) return;
     record(m, k, 0.01, t_, x_);
@@ -146,7 +153,7 @@ int main(void)
     {
         fc_Inputs in = fc_DefaultInputs();
         d = quietDef(FC_SOLVER_RK4, 0.001);
-        fc_Model *mod = fc_ModelCreate(&base, &d, &in, 0.0, err, sizeof err);
+        fc_Model *mod = fc_ModelCreate(&base, NULL, &d, &in, 0.0, err, sizeof err);
         CHECK_TRUE(&c, mod != NULL, "%s", err);
         fc_ModelState st;
         fc_ModelGetState(mod, &st);
@@ -166,7 +173,7 @@ int main(void)
         fc_ModelDestroy(mod);
 
         fc_Config damped = loadConfig();
-        mod = fc_ModelCreate(&damped, &d, &in, 0.0, err, sizeof err);
+        mod = fc_ModelCreate(&damped, NULL, &d, &in, 0.0, err, sizeof err);
         fc_ModelSetState(mod, &st);
         double prev = fc_ModelEnergy(mod);
         bool decreasing = true;
@@ -193,7 +200,7 @@ int main(void)
                 fc_Inputs in = fc_DefaultInputs();
                 d = quietDef(solvers[s], steps[s] / (1 << j));
                 d.initialHeave = z0;
-                fc_Model *mod = fc_ModelCreate(&cfg, &d, &in, 0.0, err, sizeof err);
+                fc_Model *mod = fc_ModelCreate(&cfg, NULL, &d, &in, 0.0, err, sizeof err);
                 fc_ModelAdvance(mod, tEnd);
                 fc_ModelState st;
                 fc_ModelGetState(mod, &st);
@@ -220,7 +227,7 @@ int main(void)
                 d.tolerance = 1e-6;
                 d.initialHeave = 0.05;
                 d.initialRoll = 0.05;
-                fc_Model *mod = fc_ModelCreate(&base, &d, &in, 0.0, err, sizeof err);
+                fc_Model *mod = fc_ModelCreate(&base, NULL, &d, &in, 0.0, err, sizeof err);
                 for (int i = 1; i <= 200; i++) {
                     if (restartEachStep) fc_ModelRestartSolver(mod);
                     fc_ModelAdvance(mod, i * 0.05);
@@ -247,10 +254,11 @@ int main(void)
         fc_Inputs in = fc_DefaultInputs();
         in.speedTarget = 5.0;
         d = fc_DefaultModelDef();
+        d.hydrostatics = FC_HYDROSTATICS_LINEAR;
         d.solver = FC_SOLVER_RK4;
         d.initialSpeed = 3.0;
         d.initialRoll = 0.03;
-        fc_Model *mod = fc_ModelCreate(&dampedCfg, &d, &in, 0.0, err, sizeof err);
+        fc_Model *mod = fc_ModelCreate(&dampedCfg, NULL, &d, &in, 0.0, err, sizeof err);
         fc_ModelAdvance(mod, 15.0);
         fc_Outputs out;
         fc_ModelOutputs(mod, &out);
@@ -260,7 +268,7 @@ int main(void)
         /* without hull resistance (not in this release) holding the speed takes no thrust */
         d.initialSpeed = 5.0;
         d.initialRoll = 0.0;
-        mod = fc_ModelCreate(&dampedCfg, &d, &in, 0.0, err, sizeof err);
+        mod = fc_ModelCreate(&dampedCfg, NULL, &d, &in, 0.0, err, sizeof err);
         fc_ModelAdvance(mod, 5.0);
         fc_ModelOutputs(mod, &out);
         CHECK_NEAR(&c, out.nu[0], 5.0, 1e-12, "u held exactly");
@@ -273,7 +281,7 @@ int main(void)
     {
         fc_Inputs in = fc_DefaultInputs();
         d = quietDef(FC_SOLVER_RK4, 0.01);
-        fc_Model *mod = fc_ModelCreate(&base, &d, &in, 0.0, err, sizeof err);
+        fc_Model *mod = fc_ModelCreate(&base, NULL, &d, &in, 0.0, err, sizeof err);
         fc_ModelState st;
         fc_ModelGetState(mod, &st);
         st.y[3] = 1.3;

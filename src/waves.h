@@ -1,0 +1,53 @@
+/* foilcat: regular second-order Stokes waves (H 39-40, model.md 3.8).
+ *
+ * Earth frame E (z up, origin on the calm surface). Phase
+ * th = k (x cos mu + y sin mu) - omega t + phase, mu the direction the waves
+ * travel to. Depth d > 0 finite, or infinite (depth <= 0 or kd > 20, where
+ * tanh kd = 1 to double precision). Elevation, orbital velocity and dynamic
+ * pressure come from the one velocity potential
+ *   Phi = (a omega / k) cosh k(z + d) / sinh kd sin th
+ *       + (3/8) a^2 omega cosh 2k(z + d) / sinh^4 kd sin 2th,
+ * deep water: Phi = (a omega / k) e^{kz} sin th (the second-order potential
+ * vanishes). The kinematics use Wheeler stretching over the whole water
+ * column: they are evaluated at z' = d (z - eta) / (d + eta) (deep water:
+ * z' = z - eta), so that the free surface z = eta maps to z' = 0 and the
+ * linear theory, defined up to z = 0, reaches the crests continuously
+ * (stretching only above z = 0 would jump at z = 0). */
+#ifndef FC_WAVES_H
+#define FC_WAVES_H
+
+#include <stdbool.h>
+
+typedef struct {
+    bool active;  /* false: calm water, everything below is zero */
+    bool deep;
+    double a;     /* first-order amplitude H / 2 [m] */
+    double k;     /* wave number 2 pi / lambda [rad/m] */
+    double omega; /* from omega^2 = g k tanh kd [rad/s] */
+    double depth; /* [m], unused when deep */
+    double cosMu, sinMu, phase;
+    double eta2;  /* second-order elevation coefficient: eta = a cos th + eta2 cos 2th [m] */
+    double phi2;  /* second-order potential coefficient (3/8) a^2 omega / sinh^4 kd [m^2/s] */
+    double etaMin, etaMax; /* bounds of the elevation over space and time [m] */
+} fc_Waves;
+
+/* height H [m], length lambda [m], direction mu [rad], phase [rad], depth
+ * [m] (<= 0: infinite), g [m/s^2]. A height of 0 gives calm water. Returns
+ * false for a non-physical input (negative height, length <= 0, or a wave
+ * steeper than the breaking limit H / lambda = 0.142). */
+bool fc_WavesInit(fc_Waves *w, double height, double length, double direction, double phase, double depth,
+                  double g);
+
+/* Surface elevation eta(x, y, t) [m]. */
+double fc_WaveElevation(const fc_Waves *w, double x, double y, double t);
+
+/* Orbital velocity grad Phi at (x, y, z) [m/s] in E, stretched above z = 0;
+ * zero above the surface. */
+void fc_WaveVelocity(const fc_Waves *w, double x, double y, double z, double t, double v[3]);
+
+/* Dynamic part of the incident pressure, -rho dPhi/dt - 1/2 rho |grad Phi|^2
+ * [Pa] (H 40), with the same stretching; the hydrostatic part -rho g z is
+ * separate. */
+double fc_WaveDynamicPressure(const fc_Waves *w, double rho, double x, double y, double z, double t);
+
+#endif
