@@ -12,6 +12,7 @@ add_library(foilcat_model STATIC
   mass.c
   model.c
   propulsion.c
-  rigidbody.c)
+  rigidbody.c
+  stl.c)
 target_include_directories(foilcat_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(foilcat_model PUBLIC LibXml2::LibXml2 fc_sundials m)

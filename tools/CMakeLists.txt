@@ -15,3 +15,9 @@ target_link_libraries(fcm_metrics PUBLIC m)
 add_executable(foilcat foilcat.c sim.c report.c)
 target_compile_definitions(foilcat PRIVATE FC_DEFAULT_FMU="${FC_FMU_PATH}")
 target_link_libraries(foilcat PRIVATE fcm_import fcm_metrics m)
+
+# fc_hullgen: the demihull mesh generator (writes resources/hull.stl).
+add_executable(fc_hullgen hullgen.c)
+target_compile_definitions(fc_hullgen PRIVATE FC_DEFAULT_CONFIG="${PROJECT_SOURCE_DIR}/resources/yacht.xml")
+target_link_libraries(fc_hullgen PRIVATE foilcat_model m)
+set_target_properties(fc_hullgen PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

@@ -1,0 +1,786 @@
+/* foilcat: closed triangle meshes of the hull (model.md 3.2): STL reading
+ * (ASCII and binary), vertex welding, checks at load, binary STL writing.
+ *
+ * Coordinates in metres. The facet normals stored in an STL file are ignored:
+ * the vertex order defines the orientation, counter-clockwise seen from
+ * outside ((v1 - v0) x (v2 - v0) outward).
+ *
+ * Pipeline (fc_MeshLoadSTL and fc_MeshFromArrays share it from step 2):
+ *   1. read a triangle soup (9 coordinates per facet) from the file;
+ *   2. reject NaN or Inf coordinates (facet number in the message);
+ *   3. weld vertices with exactly equal coordinates (sort: O(n log n));
+ *   4. drop degenerate facets (a repeated vertex after welding, or zero area)
+ *      and count them; drop the vertices no facet uses any more;
+ *   5. sort the edges: each must be shared by exactly two triangles (closed,
+ *      manifold) which use it in opposite directions (consistent orientation);
+ *   6. shells = connected components over shared edges; each must enclose a
+ *      positive signed volume (outward normals).
+ *
+ * Shell numbering: shells are sorted by the y of the centre of their bounding
+ * box (then x, then z), so for a catamaran shell 0 is the starboard demihull
+ * (y < 0) and shell 1 the port one (y > 0).
+ *
+ * No global or static mutable state; on every failure everything allocated
+ * here is freed and the output mesh is left zeroed. */
+#include <errno.h>
+#include <limits.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "fc_internal.h"
+#include "mesh.h"
+
+_Static_assert(sizeof(float) == 4, "binary STL needs 32-bit IEEE floats");
+
+/* Largest number of facets accepted: keeps 3 n and the byte counts in range. */
+#define FC_STL_MAX_FACETS (INT_MAX / 4)
+
+/* A facet whose doubled area is below this fraction of its longest squared
+ * edge is taken as zero-area (collinear vertices). */
+#define FC_DEGENERATE_RATIO 1e-12
+
+/* ------------------------------------------------------------ small helpers */
+
+/* Triangle soup: 9 coordinates [m] per facet, v0 v1 v2. */
+typedef struct {
+    double *xyz;
+    int n, cap; /* facets held, facets allocated */
+} Soup;
+
+static bool soupPush(Soup *s, const double v[9])
+{
+    if (s->n == s->cap) {
+        if (s->cap >= FC_STL_MAX_FACETS) return false;
+        int cap = s->cap ? (s->cap > FC_STL_MAX_FACETS / 2 ? FC_STL_MAX_FACETS : 2 * s->cap) : 1024;
+        double *p = realloc(s->xyz, (size_t)cap * 9 * sizeof *p);
+        if (!p) return false;
+        s->xyz = p;
+        s->cap = cap;
+    }
+    memcpy(s->xyz + (size_t)s->n * 9, v, 9 * sizeof *v);
+    s->n++;
+    return true;
+}
+
+static double dist2(const double a[3], const double b[3])
+{
+    double d0 = a[0] - b[0], d1 = a[1] - b[1], d2 = a[2] - b[2];
+    return d0 * d0 + d1 * d1 + d2 * d2;
+}
+
+/* (b - a) x (c - a): twice the area times the unit normal */
+static void triNormal(const double a[3], const double b[3], const double c[3], double n[3])
+{
+    double e1[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+    double e2[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+    fc_Cross(e1, e2, n);
+}
+
+/* ------------------------------------------------------------ welding */
+
+typedef struct {
+    double c[3];
+    int id; /* corner index 3 f + k in the soup */
+} Corner;
+
+static int cmpCorner(const void *pa, const void *pb)
+{
+    const Corner *a = pa, *b = pb;
+    for (int k = 0; k < 3; k++) {
+        if (a->c[k] < b->c[k]) return -1;
+        if (a->c[k] > b->c[k]) return 1;
+    }
+    return (a->id > b->id) - (a->id < b->id); /* deterministic order of equal points */
+}
+
+/* ------------------------------------------------------------ edges */
+
+typedef struct {
+    int lo, hi; /* vertex indices, lo < hi */
+    int tri;    /* triangle using the edge */
+    int fwd;    /* 1 if the triangle runs lo -> hi */
+} Edge;
+
+static int cmpEdge(const void *pa, const void *pb)
+{
+    const Edge *a = pa, *b = pb;
+    if (a->lo != b->lo) return (a->lo > b->lo) - (a->lo < b->lo);
+    if (a->hi != b->hi) return (a->hi > b->hi) - (a->hi < b->hi);
+    return (a->tri > b->tri) - (a->tri < b->tri);
+}
+
+static int ufFind(int *parent, int i)
+{
+    while (parent[i] != i) {
+        parent[i] = parent[parent[i]]; /* path halving */
+        i = parent[i];
+    }
+    return i;
+}
+
+static void ufUnion(int *parent, int a, int b)
+{
+    a = ufFind(parent, a);
+    b = ufFind(parent, b);
+    if (a == b) return;
+    if (a < b)
+        parent[b] = a; /* the root is the shell's lowest triangle index */
+    else
+        parent[a] = b;
+}
+
+/* Per-shell data for ordering and the volume check. */
+typedef struct {
+    int first;        /* lowest triangle index */
+    int count;        /* triangles */
+    double lo[3], hi[3];
+    double volume;    /* signed [m^3] */
+    int label;        /* provisional label */
+} ShellInfo;
+
+static int cmpShell(const void *pa, const void *pb)
+{
+    const ShellInfo *a = pa, *b = pb;
+    static const int order[3] = {1, 0, 2}; /* y, then x, then z */
+    for (int i = 0; i < 3; i++) {
+        int k = order[i];
+        double ca = 0.5 * (a->lo[k] + a->hi[k]), cb = 0.5 * (b->lo[k] + b->hi[k]);
+        if (ca < cb) return -1;
+        if (ca > cb) return 1;
+    }
+    return (a->first > b->first) - (a->first < b->first);
+}
+
+/* ------------------------------------------------------------ the checks */
+
+/* Builds *mesh from a finite triangle soup (steps 3 to 6). `name` names the
+ * source in messages; facet numbers in messages are 1-based soup indices. */
+static fc_Status buildMesh(const char *name, const double *xyz, int nfacet, fc_Mesh *mesh, char *err,
+                           size_t errSize)
+{
+    fc_Status status = FC_ERROR;
+    Corner *corner = NULL;
+    int *vid = NULL, *remap = NULL, *facetOf = NULL, *parent = NULL, *shellOf = NULL;
+    Edge *edge = NULL;
+    ShellInfo *info = NULL;
+    fc_Mesh m;
+    memset(&m, 0, sizeof m);
+
+    if (nfacet <= 0) {
+        fc_SetError(err, errSize, "%s: no facets", name);
+        goto fail;
+    }
+    size_t nc = (size_t)nfacet * 3;
+
+    /* 3. weld */
+    corner = malloc(nc * sizeof *corner);
+    vid = malloc(nc * sizeof *vid);
+    if (!corner || !vid) goto oom;
+    for (size_t i = 0; i < nc; i++) {
+        memcpy(corner[i].c, xyz + 3 * i, sizeof corner[i].c);
+        corner[i].id = (int)i;
+    }
+    qsort(corner, nc, sizeof *corner, cmpCorner);
+    int nweld = 0;
+    for (size_t i = 0; i < nc; i++) {
+        if (i > 0 && (corner[i].c[0] != corner[i - 1].c[0] || corner[i].c[1] != corner[i - 1].c[1] ||
+                      corner[i].c[2] != corner[i - 1].c[2]))
+            nweld++;
+        vid[corner[i].id] = nweld;
+    }
+    nweld++;
+    /* the welded coordinates: first corner of each group, in sorted order */
+    double(*wv)[3] = malloc((size_t)nweld * sizeof *wv);
+    if (!wv) goto oom;
+    m.vert = wv;
+    for (size_t i = 0; i < nc; i++) memcpy(wv[vid[corner[i].id]], corner[i].c, sizeof wv[0]);
+    free(corner);
+    corner = NULL;
+
+    /* 4. degenerate facets */
+    m.tri = malloc((size_t)nfacet * sizeof *m.tri);
+    facetOf = malloc((size_t)nfacet * sizeof *facetOf);
+    if (!m.tri || !facetOf) goto oom;
+    for (int f = 0; f < nfacet; f++) {
+        int a = vid[3 * f], b = vid[3 * f + 1], c = vid[3 * f + 2];
+        bool degenerate = a == b || b == c || a == c;
+        if (!degenerate) {
+            double n[3];
+            triNormal(wv[a], wv[b], wv[c], n);
+            double e2 = fmax(dist2(wv[a], wv[b]), fmax(dist2(wv[b], wv[c]), dist2(wv[c], wv[a])));
+            degenerate = sqrt(fc_Dot(n, n)) <= FC_DEGENERATE_RATIO * e2;
+        }
+        if (degenerate) {
+            m.degenerate++;
+            continue;
+        }
+        m.tri[m.ntri][0] = a;
+        m.tri[m.ntri][1] = b;
+        m.tri[m.ntri][2] = c;
+        facetOf[m.ntri] = f + 1;
+        m.ntri++;
+    }
+    free(vid);
+    vid = NULL;
+    if (m.ntri == 0) {
+        fc_SetError(err, errSize, "%s: no facets left after dropping %d degenerate facets", name, m.degenerate);
+        goto fail;
+    }
+    /* keep only the vertices still used, in their sorted order */
+    remap = malloc((size_t)nweld * sizeof *remap);
+    if (!remap) goto oom;
+    for (int i = 0; i < nweld; i++) remap[i] = -1;
+    for (int t = 0; t < m.ntri; t++)
+        for (int k = 0; k < 3; k++) remap[m.tri[t][k]] = 0;
+    for (int i = 0; i < nweld; i++)
+        if (remap[i] == 0) {
+            if (m.nvert != i) memcpy(wv[m.nvert], wv[i], sizeof wv[0]);
+            remap[i] = m.nvert++;
+        }
+    for (int t = 0; t < m.ntri; t++)
+        for (int k = 0; k < 3; k++) m.tri[t][k] = remap[m.tri[t][k]];
+    free(remap);
+    remap = NULL;
+    if (m.nvert < nweld) {
+        double(*p)[3] = realloc(m.vert, (size_t)m.nvert * sizeof *p);
+        if (p) m.vert = p;
+    }
+    if (m.ntri < nfacet) {
+        int(*p)[3] = realloc(m.tri, (size_t)m.ntri * sizeof *p);
+        if (p) m.tri = p;
+    }
+    for (int k = 0; k < 3; k++) {
+        m.lo[k] = m.vert[0][k];
+        m.hi[k] = m.vert[0][k];
+    }
+    for (int i = 1; i < m.nvert; i++)
+        for (int k = 0; k < 3; k++) {
+            m.lo[k] = fmin(m.lo[k], m.vert[i][k]);
+            m.hi[k] = fmax(m.hi[k], m.vert[i][k]);
+        }
+
+    /* 5. edges */
+    size_t ne = (size_t)m.ntri * 3;
+    edge = malloc(ne * sizeof *edge);
+    parent = malloc((size_t)m.ntri * sizeof *parent);
+    if (!edge || !parent) goto oom;
+    for (int t = 0; t < m.ntri; t++) {
+        parent[t] = t;
+        for (int k = 0; k < 3; k++) {
+            int a = m.tri[t][k], b = m.tri[t][(k + 1) % 3];
+            Edge *e = &edge[3 * (size_t)t + (size_t)k];
+            e->lo = a < b ? a : b;
+            e->hi = a < b ? b : a;
+            e->tri = t;
+            e->fwd = a < b;
+        }
+    }
+    qsort(edge, ne, sizeof *edge, cmpEdge);
+    size_t nopen = 0, nmulti = 0, nmisor = 0;
+    size_t firstOpen = 0, firstMulti = 0, firstMisor = 0;
+    int multiCount = 0;
+    for (size_t i = 0; i < ne;) {
+        size_t j = i + 1;
+        while (j < ne && edge[j].lo == edge[i].lo && edge[j].hi == edge[i].hi) j++;
+        size_t run = j - i;
+        if (run == 1) {
+            if (nopen++ == 0) firstOpen = i;
+        } else if (run > 2) {
+            if (nmulti++ == 0) {
+                firstMulti = i;
+                multiCount = (int)run;
+            }
+        } else if (edge[i].fwd == edge[i + 1].fwd) {
+            if (nmisor++ == 0) firstMisor = i;
+        } else {
+            ufUnion(parent, edge[i].tri, edge[i + 1].tri);
+        }
+        i = j;
+    }
+    if (nopen > 0) {
+        const Edge *e = &edge[firstOpen];
+        const double *a = m.vert[e->lo], *b = m.vert[e->hi];
+        fc_SetError(err, errSize,
+                    "%s: open edge (the mesh is not closed): the edge from (%.9g, %.9g, %.9g) to (%.9g, %.9g, %.9g) "
+                    "of facet %d belongs to no other facet (%zu open edges in all)",
+                    name, a[0], a[1], a[2], b[0], b[1], b[2], facetOf[e->tri], nopen);
+        goto fail;
+    }
+    if (nmulti > 0) {
+        const Edge *e = &edge[firstMulti];
+        const double *a = m.vert[e->lo], *b = m.vert[e->hi];
+        fc_SetError(err, errSize,
+                    "%s: non-manifold edge: the edge from (%.9g, %.9g, %.9g) to (%.9g, %.9g, %.9g) is shared by %d "
+                    "facets (%d, %d, ...), not 2 (%zu such edges in all)",
+                    name, a[0], a[1], a[2], b[0], b[1], b[2], multiCount, facetOf[e[0].tri], facetOf[e[1].tri],
+                    nmulti);
+        goto fail;
+    }
+    if (nmisor > 0) {
+        const Edge *e = &edge[firstMisor];
+        const double *a = m.vert[e->lo], *b = m.vert[e->hi];
+        fc_SetError(err, errSize,
+                    "%s: inconsistent orientation: facets %d and %d both run the edge from (%.9g, %.9g, %.9g) to "
+                    "(%.9g, %.9g, %.9g) in the same direction (a flipped facet; %zu such edges in all)",
+                    name, facetOf[e[0].tri], facetOf[e[1].tri], a[0], a[1], a[2], b[0], b[1], b[2], nmisor);
+        goto fail;
+    }
+    free(edge);
+    edge = NULL;
+
+    /* 6. shells: roots are each shell's lowest triangle, so visiting the
+     * triangles in order meets each root first at the root itself */
+    shellOf = malloc((size_t)m.ntri * sizeof *shellOf);
+    if (!shellOf) goto oom;
+    int nshell = 0;
+    for (int t = 0; t < m.ntri; t++) {
+        int r = ufFind(parent, t);
+        shellOf[t] = r == t ? nshell++ : shellOf[r];
+    }
+    info = calloc((size_t)nshell, sizeof *info);
+    if (!info) goto oom;
+    for (int s = 0; s < nshell; s++) {
+        info[s].first = -1;
+        info[s].label = s;
+        for (int k = 0; k < 3; k++) {
+            info[s].lo[k] = INFINITY;
+            info[s].hi[k] = -INFINITY;
+        }
+    }
+    /* signed volume about the centre of the bounding box (translation
+     * invariant for a closed shell; the offset keeps the rounding small) */
+    double ref[3] = {0.5 * (m.lo[0] + m.hi[0]), 0.5 * (m.lo[1] + m.hi[1]), 0.5 * (m.lo[2] + m.hi[2])};
+    for (int t = 0; t < m.ntri; t++) {
+        ShellInfo *si = &info[shellOf[t]];
+        if (si->first < 0) si->first = t;
+        si->count++;
+        double p[3][3];
+        for (int k = 0; k < 3; k++)
+            for (int c = 0; c < 3; c++) {
+                double x = m.vert[m.tri[t][k]][c];
+                si->lo[c] = fmin(si->lo[c], x);
+                si->hi[c] = fmax(si->hi[c], x);
+                p[k][c] = x - ref[c];
+            }
+        double cr[3];
+        fc_Cross(p[1], p[2], cr);
+        si->volume += fc_Dot(p[0], cr) / 6.0;
+    }
+    double diag = sqrt(dist2(m.lo, m.hi));
+    double tiny = 1e-12 * diag * diag * diag; /* [m^3] */
+    for (int s = 0; s < nshell; s++) {
+        const ShellInfo *si = &info[s];
+        if (si->volume < -tiny || si->volume <= tiny) {
+            fc_SetError(err, errSize,
+                        "%s: %s: the closed shell of %d facets (from facet %d, bounding box x %.6g..%.6g, "
+                        "y %.6g..%.6g, z %.6g..%.6g m) has signed volume %.6g m^3%s",
+                        name, si->volume < -tiny ? "flipped shell" : "empty shell", si->count,
+                        facetOf[si->first], si->lo[0], si->hi[0], si->lo[1], si->hi[1], si->lo[2], si->hi[2],
+                        si->volume,
+                        si->volume < -tiny ? ": inward normals (the vertex order is clockwise seen from outside)"
+                                           : ": it encloses no volume");
+            goto fail;
+        }
+        m.volume += si->volume;
+    }
+    /* number the shells by position (see the head of the file) */
+    qsort(info, (size_t)nshell, sizeof *info, cmpShell);
+    int *newLabel = parent; /* reuse: nshell <= ntri */
+    for (int s = 0; s < nshell; s++) newLabel[info[s].label] = s;
+    for (int t = 0; t < m.ntri; t++) shellOf[t] = newLabel[shellOf[t]];
+    m.shell = shellOf;
+    shellOf = NULL;
+    m.nshell = nshell;
+
+    *mesh = m;
+    status = FC_OK;
+    goto done;
+oom:
+    fc_SetError(err, errSize, "%s: out of memory for a mesh of %d facets", name, nfacet);
+fail:
+    fc_MeshFree(&m);
+done:
+    free(corner);
+    free(vid);
+    free(remap);
+    free(facetOf);
+    free(parent);
+    free(shellOf);
+    free(edge);
+    free(info);
+    return status;
+}
+
+static fc_Status checkFinite(const char *name, const double *xyz, int nfacet, char *err, size_t errSize)
+{
+    for (int f = 0; f < nfacet; f++)
+        for (int k = 0; k < 9; k++)
+            if (!isfinite(xyz[9 * (size_t)f + (size_t)k])) {
+                fc_SetError(err, errSize, "%s: facet %d: vertex %d has a NaN or Inf coordinate (%g)", name, f + 1,
+                            k / 3 + 1, xyz[9 * (size_t)f + (size_t)k]);
+                return FC_ERROR;
+            }
+    return FC_OK;
+}
+
+/* ------------------------------------------------------------ reading */
+
+static char *readWhole(const char *path, size_t *size, char *err, size_t errSize)
+{
+    FILE *f = fopen(path, "rb");
+    if (!f) {
+        fc_SetError(err, errSize, "%s: cannot open the mesh: %s", path, strerror(errno));
+        return NULL;
+    }
+    size_t cap = 1 << 16, n = 0;
+    char *buf = malloc(cap + 1);
+    while (buf) {
+        size_t got = fread(buf + n, 1, cap - n, f);
+        n += got;
+        if (n < cap) break;
+        if (cap > ((size_t)1 << 40)) {
+            free(buf);
+            buf = NULL;
+            break;
+        }
+        char *p = realloc(buf, 2 * cap + 1);
+        if (!p) {
+            free(buf);
+            buf = NULL;
+            break;
+        }
+        buf = p;
+        cap *= 2;
+    }
+    if (!buf) {
+        fc_SetError(err, errSize, "%s: out of memory reading the mesh", path);
+    } else if (ferror(f)) {
+        fc_SetError(err, errSize, "%s: cannot read the mesh: %s", path, strerror(errno));
+        free(buf);
+        buf = NULL;
+    } else {
+        buf[n] = '\0';
+        *size = n;
+    }
+    fclose(f);
+    return buf;
+}
+
+static uint32_t le32(const unsigned char *p)
+{
+    return (uint32_t)p[0] | (uint32_t)p[1] << 8 | (uint32_t)p[2] << 16 | (uint32_t)p[3] << 24;
+}
+
+static float leFloat(const unsigned char *p)
+{
+    uint32_t u = le32(p);
+    float f;
+    memcpy(&f, &u, sizeof f);
+    return f;
+}
+
+static fc_Status readBinary(const char *path, const unsigned char *buf, uint32_t count, Soup *soup, char *err,
+                            size_t errSize)
+{
+    if (count > FC_STL_MAX_FACETS) {
+        fc_SetError(err, errSize, "%s: binary STL with %lu facets: too many (at most %d)", path,
+                    (unsigned long)count, FC_STL_MAX_FACETS);
+        return FC_ERROR;
+    }
+    soup->xyz = malloc(((size_t)count > 0 ? (size_t)count : 1) * 9 * sizeof *soup->xyz);
+    if (!soup->xyz) {
+        fc_SetError(err, errSize, "%s: out of memory for %lu facets", path, (unsigned long)count);
+        return FC_ERROR;
+    }
+    soup->cap = (int)count;
+    for (uint32_t f = 0; f < count; f++) {
+        const unsigned char *p = buf + 84 + 50 * (size_t)f + 12; /* skip the stored normal */
+        double *v = soup->xyz + 9 * (size_t)f;
+        for (int k = 0; k < 9; k++) v[k] = (double)leFloat(p + 4 * k);
+    }
+    soup->n = (int)count;
+    return FC_OK;
+}
+
+/* ASCII tokens: runs of non-space characters, with line numbers. */
+typedef struct {
+    const char *p, *end;
+    long line;
+    const char *tok;
+    size_t len;
+    long tokLine;
+} Lexer;
+
+static bool lexNext(Lexer *lx)
+{
+    while (lx->p < lx->end && (*lx->p == ' ' || *lx->p == '\t' || *lx->p == '\r' || *lx->p == '\n' ||
+                               *lx->p == '\f' || *lx->p == '\v')) {
+        if (*lx->p == '\n') lx->line++;
+        lx->p++;
+    }
+    lx->tokLine = lx->line;
+    if (lx->p >= lx->end) {
+        lx->tok = NULL;
+        lx->len = 0;
+        return false;
+    }
+    lx->tok = lx->p;
+    while (lx->p < lx->end && !(*lx->p == ' ' || *lx->p == '\t' || *lx->p == '\r' || *lx->p == '\n' ||
+                                *lx->p == '\f' || *lx->p == '\v'))
+        lx->p++;
+    lx->len = (size_t)(lx->p - lx->tok);
+    return true;
+}
+
+/* the rest of the current line (a solid's name) */
+static void lexSkipLine(Lexer *lx)
+{
+    while (lx->p < lx->end && *lx->p != '\n') lx->p++;
+}
+
+static bool isKeyword(const Lexer *lx, const char *kw)
+{
+    size_t n = strlen(kw);
+    if (!lx->tok || lx->len != n) return false;
+    for (size_t i = 0; i < n; i++) {
+        char c = lx->tok[i];
+        if (c >= 'A' && c <= 'Z') c = (char)(c - 'A' + 'a');
+        if (c != kw[i]) return false;
+    }
+    return true;
+}
+
+static void asciiError(const char *path, const Lexer *lx, const char *expected, char *err, size_t errSize)
+{
+    if (lx->tok)
+        fc_SetError(err, errSize, "%s:%ld: malformed ASCII STL: expected %s, found '%.*s'", path, lx->tokLine,
+                    expected, (int)(lx->len > 40 ? 40 : lx->len), lx->tok);
+    else
+        fc_SetError(err, errSize, "%s:%ld: malformed ASCII STL: expected %s, found the end of the file", path,
+                    lx->tokLine, expected);
+}
+
+static bool expectKeyword(const char *path, Lexer *lx, const char *kw, char *err, size_t errSize)
+{
+    lexNext(lx);
+    if (isKeyword(lx, kw)) return true;
+    char what[32];
+    snprintf(what, sizeof what, "'%s'", kw);
+    asciiError(path, lx, what, err, errSize);
+    return false;
+}
+
+static bool expectNumber(const char *path, Lexer *lx, double *v, char *err, size_t errSize)
+{
+    lexNext(lx);
+    if (lx->tok) {
+        char *end = NULL;
+        *v = strtod(lx->tok, &end); /* stops at the white space after the token */
+        if (end == lx->tok + lx->len) return true;
+    }
+    asciiError(path, lx, "a number", err, errSize);
+    return false;
+}
+
+static fc_Status readAscii(const char *path, const char *buf, size_t size, Soup *soup, char *err, size_t errSize)
+{
+    Lexer lx = {buf, buf + size, 1, NULL, 0, 1};
+    lexNext(&lx);
+    if (!isKeyword(&lx, "solid")) {
+        asciiError(path, &lx, "'solid' (or a binary STL of 84 + 50 n bytes)", err, errSize);
+        return FC_ERROR;
+    }
+    lexSkipLine(&lx);
+    for (;;) {
+        lexNext(&lx);
+        if (isKeyword(&lx, "endsolid")) {
+            lexSkipLine(&lx);
+            if (!lexNext(&lx)) break; /* end of file */
+            if (isKeyword(&lx, "solid")) {
+                lexSkipLine(&lx);
+                continue;
+            }
+            asciiError(path, &lx, "'solid' or the end of the file after 'endsolid'", err, errSize);
+            return FC_ERROR;
+        }
+        if (!isKeyword(&lx, "facet")) {
+            asciiError(path, &lx, "'facet' or 'endsolid'", err, errSize);
+            return FC_ERROR;
+        }
+        double normal, v[9];
+        if (!expectKeyword(path, &lx, "normal", err, errSize)) return FC_ERROR;
+        for (int k = 0; k < 3; k++)
+            if (!expectNumber(path, &lx, &normal, err, errSize)) return FC_ERROR; /* ignored */
+        if (!expectKeyword(path, &lx, "outer", err, errSize) || !expectKeyword(path, &lx, "loop", err, errSize))
+            return FC_ERROR;
+        for (int k = 0; k < 3; k++) {
+            if (!expectKeyword(path, &lx, "vertex", err, errSize)) return FC_ERROR;
+            for (int c = 0; c < 3; c++)
+                if (!expectNumber(path, &lx, &v[3 * k + c], err, errSize)) return FC_ERROR;
+        }
+        if (!expectKeyword(path, &lx, "endloop", err, errSize) || !expectKeyword(path, &lx, "endfacet", err, errSize))
+            return FC_ERROR;
+        if (!soupPush(soup, v)) {
+            fc_SetError(err, errSize, "%s:%ld: out of memory (or over %d facets) reading the mesh", path, lx.line,
+                        FC_STL_MAX_FACETS);
+            return FC_ERROR;
+        }
+    }
+    return FC_OK;
+}
+
+fc_Status fc_MeshLoadSTL(const char *path, fc_Mesh *mesh, char *err, size_t errSize)
+{
+    if (!mesh) {
+        fc_SetError(err, errSize, "fc_MeshLoadSTL: no mesh to fill");
+        return FC_ERROR;
+    }
+    memset(mesh, 0, sizeof *mesh);
+    if (!path || !path[0]) {
+        fc_SetError(err, errSize, "no mesh file given");
+        return FC_ERROR;
+    }
+    size_t size = 0;
+    char *buf = readWhole(path, &size, err, errSize);
+    if (!buf) return FC_ERROR;
+    Soup soup = {NULL, 0, 0};
+    fc_Status st = FC_ERROR;
+    const unsigned char *ub = (const unsigned char *)buf;
+
+    /* text: no NUL or control bytes other than white space */
+    bool text = true, blank = true;
+    for (size_t i = 0; i < size && text; i++) {
+        unsigned char c = ub[i];
+        if (c == 0 || (c < 32 && c != '\t' && c != '\n' && c != '\r' && c != '\f' && c != '\v') || c == 127)
+            text = false;
+        if (c > 32) blank = false;
+    }
+    uint64_t count = size >= 84 ? le32(ub + 80) : 0;
+    if (size == 0 || (text && blank)) {
+        fc_SetError(err, errSize, "%s: empty file (%zu bytes%s)", path, size, size ? ", all white space" : "");
+    } else if (size >= 84 && (uint64_t)size == 84 + 50 * count) {
+        st = readBinary(path, ub, (uint32_t)count, &soup, err, errSize);
+    } else if (text) {
+        st = readAscii(path, buf, size, &soup, err, errSize);
+    } else if (size < 84) {
+        fc_SetError(err, errSize, "%s: truncated binary STL: %zu bytes, shorter than the 84-byte header", path, size);
+    } else {
+        fc_SetError(err, errSize,
+                    "%s: truncated binary STL: the header gives %llu facets (84 + 50 x %llu = %llu bytes) but the "
+                    "file has %zu bytes",
+                    path, (unsigned long long)count, (unsigned long long)count,
+                    (unsigned long long)(84 + 50 * count), size);
+    }
+    free(buf);
+    if (st == FC_OK) st = checkFinite(path, soup.xyz, soup.n, err, errSize);
+    if (st == FC_OK) st = buildMesh(path, soup.xyz, soup.n, mesh, err, errSize);
+    free(soup.xyz);
+    return st;
+}
+
+fc_Status fc_MeshFromArrays(const char *name, const double (*vert)[3], int nvert, const int (*tri)[3], int ntri,
+                            fc_Mesh *mesh, char *err, size_t errSize)
+{
+    if (!mesh) {
+        fc_SetError(err, errSize, "fc_MeshFromArrays: no mesh to fill");
+        return FC_ERROR;
+    }
+    memset(mesh, 0, sizeof *mesh);
+    if (!name) name = "mesh";
+    if (ntri <= 0 || !tri) {
+        fc_SetError(err, errSize, "%s: no facets", name);
+        return FC_ERROR;
+    }
+    if (nvert <= 0 || !vert || ntri > FC_STL_MAX_FACETS) {
+        fc_SetError(err, errSize, "%s: %d vertices and %d facets: not a mesh", name, nvert, ntri);
+        return FC_ERROR;
+    }
+    for (int t = 0; t < ntri; t++)
+        for (int k = 0; k < 3; k++)
+            if (tri[t][k] < 0 || tri[t][k] >= nvert) {
+                fc_SetError(err, errSize, "%s: facet %d: vertex index %d outside 0..%d", name, t + 1, tri[t][k],
+                            nvert - 1);
+                return FC_ERROR;
+            }
+    double *xyz = malloc((size_t)ntri * 9 * sizeof *xyz);
+    if (!xyz) {
+        fc_SetError(err, errSize, "%s: out of memory for %d facets", name, ntri);
+        return FC_ERROR;
+    }
+    for (int t = 0; t < ntri; t++)
+        for (int k = 0; k < 3; k++) memcpy(xyz + 9 * (size_t)t + 3 * (size_t)k, vert[tri[t][k]], 3 * sizeof *xyz);
+    fc_Status st = checkFinite(name, xyz, ntri, err, errSize);
+    if (st == FC_OK) st = buildMesh(name, xyz, ntri, mesh, err, errSize);
+    free(xyz);
+    return st;
+}
+
+/* ------------------------------------------------------------ writing */
+
+static void putLe32(unsigned char *p, uint32_t u)
+{
+    p[0] = (unsigned char)(u & 0xffu);
+    p[1] = (unsigned char)(u >> 8 & 0xffu);
+    p[2] = (unsigned char)(u >> 16 & 0xffu);
+    p[3] = (unsigned char)(u >> 24 & 0xffu);
+}
+
+static void putFloat(unsigned char *p, double v)
+{
+    float f = (float)v;
+    uint32_t u;
+    memcpy(&u, &f, sizeof u);
+    putLe32(p, u);
+}
+
+fc_Status fc_MeshWriteSTL(const char *path, const fc_Mesh *mesh, const char *header, char *err, size_t errSize)
+{
+    if (!path || !path[0] || !mesh || mesh->ntri < 0 || (mesh->ntri > 0 && (!mesh->tri || !mesh->vert))) {
+        fc_SetError(err, errSize, "fc_MeshWriteSTL: no file or no mesh");
+        return FC_ERROR;
+    }
+    FILE *f = fopen(path, "wb");
+    if (!f) {
+        fc_SetError(err, errSize, "%s: cannot create the mesh file: %s", path, strerror(errno));
+        return FC_ERROR;
+    }
+    unsigned char head[84];
+    memset(head, 0, sizeof head);
+    if (header) {
+        size_t n = strlen(header);
+        memcpy(head, header, n > 80 ? 80 : n);
+    }
+    putLe32(head + 80, (uint32_t)mesh->ntri);
+    bool ok = fwrite(head, 1, sizeof head, f) == sizeof head;
+    for (int t = 0; ok && t < mesh->ntri; t++) {
+        unsigned char rec[50];
+        const double *v[3];
+        for (int k = 0; k < 3; k++) v[k] = mesh->vert[mesh->tri[t][k]];
+        double n[3];
+        triNormal(v[0], v[1], v[2], n);
+        double len = sqrt(fc_Dot(n, n));
+        for (int c = 0; c < 3; c++) putFloat(rec + 4 * c, len > 0 ? n[c] / len : 0.0);
+        for (int k = 0; k < 3; k++)
+            for (int c = 0; c < 3; c++) putFloat(rec + 12 + 12 * k + 4 * c, v[k][c]);
+        rec[48] = rec[49] = 0; /* attribute byte count */
+        ok = fwrite(rec, 1, sizeof rec, f) == sizeof rec;
+    }
+    int e = errno;
+    if (fclose(f) != 0) ok = false;
+    if (!ok) {
+        fc_SetError(err, errSize, "%s: cannot write the mesh file: %s", path, strerror(e ? e : errno));
+        return FC_ERROR;
+    }
+    return FC_OK;
+}
+
+void fc_MeshFree(fc_Mesh *mesh)
+{
+    if (!mesh) return;
+    free(mesh->vert);
+    free(mesh->tri);
+    free(mesh->shell);
+    memset(mesh, 0, sizeof *mesh);
+}
