@@ -5,7 +5,6 @@ add_library(foilcat_model STATIC
   controllers.c
   damping.c
   frames.c
-  froudekrylov.c
   gravity.c
   hull.c
   hydrostatics.c

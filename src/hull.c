@@ -157,10 +157,10 @@ fc_HydroWorkspace *fc_HydroWorkspaceCreate(const fc_Hull *hull)
     ws->nvert = hull->mesh.nvert;
     ws->stamp = calloc((size_t)ws->nvert, sizeof *ws->stamp);
     ws->depth = malloc((size_t)ws->nvert * sizeof *ws->depth);
-    ws->pos = malloc((size_t)ws->nvert * sizeof *ws->pos);
+    ws->pdyn = malloc((size_t)ws->nvert * sizeof *ws->pdyn);
     ws->stackSize = hull->nnode + 1;
     ws->stack = malloc((size_t)ws->stackSize * sizeof *ws->stack);
-    if (!ws->stamp || !ws->depth || !ws->pos || !ws->stack) {
+    if (!ws->stamp || !ws->depth || !ws->pdyn || !ws->stack) {
         fc_HydroWorkspaceDestroy(ws);
         return NULL;
     }
@@ -171,7 +171,7 @@ void fc_HydroWorkspaceDestroy(fc_HydroWorkspace *ws)
 {
     if (!ws) return;
     free(ws->stack);
-    free(ws->pos);
+    free(ws->pdyn);
     free(ws->depth);
     free(ws->stamp);
     free(ws);

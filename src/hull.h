@@ -66,7 +66,7 @@ typedef struct {
     unsigned stampNow;
     unsigned *stamp;  /* the evaluation a vertex cache entry belongs to */
     double *depth;    /* z_E - eta at the vertex [m] (< 0 wet) */
-    double (*pos)[3]; /* earth position of the vertex [m] */
+    double *pdyn;     /* dynamic wave pressure at the vertex [Pa] */
     int *stack;
     int stackSize;
 } fc_HydroWorkspace;
@@ -93,7 +93,8 @@ typedef struct {
  * linear pressure, integrates each wet sub-triangle; fully submerged groups
  * use their closed-form integrals (calm water, and the hydrostatic part in
  * waves); dry groups cost one box test. Froude-Krylov only when wantFK and
- * the waves are active. */
+ * the waves are active: the dynamic pressure of the incident wave
+ * (froudekrylov.c) at each wet vertex, linear in between. */
 void fc_HydrostaticsNonlinear(const fc_Hull *hull, const fc_Pose *pose, const fc_Waves *waves, double rho, double g,
                               double t, bool wantFK, fc_HydroWorkspace *ws, fc_HydroResult *out);
 
@@ -102,9 +103,5 @@ void fc_HydrostaticsNonlinear(const fc_Hull *hull, const fc_Pose *pose, const fc
  * A check on the hydrostatics, not on any hot path. */
 void fc_DisplacedVolume(const fc_Hull *hull, const fc_Pose *pose, double *volume, double centroid[3]);
 
-/* Adds the Froude-Krylov force and moment of one quadrature point
- * (froudekrylov.c). */
-void fc_FroudeKrylovAccumulate(const fc_Waves *waves, double rho, const fc_Pose *pose, double t, const double r[3],
-                               const double nWeight[3], fc_Wrench *acc);
 
 #endif

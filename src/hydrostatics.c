@@ -1,6 +1,10 @@
 /* foilcat: hydrostatics (H 12-17, 39, model.md 3.2): the linear model about
  * equilibrium, and the nonlinear integration of the pressure over the
- * instantaneous wetted part of the hull mesh. */
+ * instantaneous wetted part of the hull mesh. The incident wave pressure
+ * (H 40) splits into the hydrostatic part -rho g z, reported as the
+ * hydrostatic wrench, and the dynamic part, reported as the Froude-Krylov
+ * wrench; both are integrated in the one clipping pass of this file, over
+ * the same wetted surface under the wave. */
 #include <string.h>
 
 #include "fc_internal.h"
@@ -54,26 +58,28 @@ typedef struct {
     fc_HydroResult *out;
 } Pass;
 
-/* Depth below the local surface of vertex i, computed once per evaluation. */
-static double vertexDepth(Pass *ps, int i)
+/* Depth below the local surface (and, in waves, the dynamic wave pressure)
+ * at vertex i: computed once per evaluation for each shared vertex. */
+static void vertexState(Pass *ps, int i)
 {
     fc_HydroWorkspace *ws = ps->ws;
-    if (ws->stamp[i] != ws->stampNow) {
-        const double *v = ps->hull->mesh.vert[i];
-        double e[3];
-        fc_MatVec(&ps->pose->R, v, e);
-        for (int j = 0; j < 3; j++) ws->pos[i][j] = ps->pose->X[j] + e[j];
-        double eta = fc_WaveElevation(ps->waves, ws->pos[i][0], ws->pos[i][1], ps->t);
-        ws->depth[i] = ws->pos[i][2] - eta;
-        ws->stamp[i] = ws->stampNow;
-    }
-    return ws->depth[i];
+    if (ws->stamp[i] == ws->stampNow) return;
+    const double *v = ps->hull->mesh.vert[i];
+    double e[3], eta = 0.0, p = 0.0;
+    fc_MatVec(&ps->pose->R, v, e);
+    for (int j = 0; j < 3; j++) e[j] += ps->pose->X[j];
+    if (ps->waves->active) fc_WaveSurfaceAndPressure(ps->waves, ps->rho, e[0], e[1], e[2], ps->t, &eta, &p);
+    ws->depth[i] = e[2] - eta;
+    ws->pdyn[i] = p;
+    ws->stamp[i] = ws->stampNow;
 }
 
 /* Midpoint-of-edges rule on the wet sub-triangle (a, b, c) of a facet with
- * unit normal n: exact for the linear hydrostatic pressure and its moment. */
-static void integrateTriangle(Pass *ps, const double a[3], const double b[3], const double c[3], const double n[3],
-                              int shell)
+ * unit normal n: exact for the linear hydrostatic pressure and its moment.
+ * The Froude-Krylov pressure q is the wave's at the vertices, linear along
+ * the edges (so the same rule integrates it exactly). */
+static void integrateTriangle(Pass *ps, const double a[3], const double b[3], const double c[3], const double q[3],
+                              const double n[3], int shell)
 {
     double ab[3], ac[3], x[3];
     for (int i = 0; i < 3; i++) ab[i] = b[i] - a[i], ac[i] = c[i] - a[i];
@@ -83,52 +89,78 @@ static void integrateTriangle(Pass *ps, const double a[3], const double b[3], co
     ps->out->wetted += area;
     ps->out->wettedShell[shell] += area;
     const double Z = ps->pose->X[2], w = area / 3.0;
-    const double nw[3] = {n[0] * w, n[1] * w, n[2] * w};
     double m[3][3];
     for (int i = 0; i < 3; i++) {
         m[0][i] = 0.5 * (a[i] + b[i]);
         m[1][i] = 0.5 * (b[i] + c[i]);
         m[2][i] = 0.5 * (c[i] + a[i]);
     }
-    fc_Wrench *hs = &ps->out->hydrostatic;
-    for (int q = 0; q < 3; q++) {
-        double p = -ps->rho * ps->g * (Z + fc_Dot(ps->k, m[q])); /* (H 15) [Pa] */
-        double dF[3] = {-p * nw[0], -p * nw[1], -p * nw[2]}, dM[3];
-        fc_Cross(m[q], dF, dM);
+    const double qm[3] = {0.5 * (q[0] + q[1]), 0.5 * (q[1] + q[2]), 0.5 * (q[2] + q[0])};
+    fc_Wrench *hs = &ps->out->hydrostatic, *fk = &ps->out->froudeKrylov;
+    for (int j = 0; j < 3; j++) {
+        double p = -ps->rho * ps->g * (Z + fc_Dot(ps->k, m[j])); /* (H 15) [Pa] */
+        double dF[3] = {-p * w * n[0], -p * w * n[1], -p * w * n[2]}, dM[3];
+        fc_Cross(m[j], dF, dM);
         for (int i = 0; i < 3; i++) hs->f[i] += dF[i], hs->f[3 + i] += dM[i];
-        if (ps->fk) fc_FroudeKrylovAccumulate(ps->waves, ps->rho, ps->pose, ps->t, m[q], nw, &ps->out->froudeKrylov);
+        if (ps->fk) {
+            double dG[3] = {-qm[j] * w * n[0], -qm[j] * w * n[1], -qm[j] * w * n[2]}, dN[3];
+            fc_Cross(m[j], dG, dN);
+            for (int i = 0; i < 3; i++) fk->f[i] += dG[i], fk->f[3 + i] += dN[i];
+        }
     }
 }
 
-static void lerp(const double a[3], const double b[3], double sa, double sb, double out[3])
+/* The same for the Froude-Krylov part alone, on a whole facet. */
+static void integrateWaveOnly(Pass *ps, int t)
 {
-    double s = sa / (sa - sb); /* where the depth, linear along the edge, is zero */
+    const fc_Hull *h = ps->hull;
+    const int *ix = h->mesh.tri[t];
+    for (int c = 0; c < 3; c++) vertexState(ps, ix[c]);
+    const double *q = ps->ws->pdyn, w = h->area[t] / 3.0, *n = h->normal[t];
+    const double qm[3] = {0.5 * (q[ix[0]] + q[ix[1]]), 0.5 * (q[ix[1]] + q[ix[2]]), 0.5 * (q[ix[2]] + q[ix[0]])};
+    fc_Wrench *fk = &ps->out->froudeKrylov;
+    for (int j = 0; j < 3; j++) {
+        double dG[3] = {-qm[j] * w * n[0], -qm[j] * w * n[1], -qm[j] * w * n[2]}, dN[3];
+        fc_Cross(h->mid[t][j], dG, dN);
+        for (int i = 0; i < 3; i++) fk->f[i] += dG[i], fk->f[3 + i] += dN[i];
+    }
+}
+
+/* where the depth, linear along the edge from a to b, is zero */
+static double crossing(double sa, double sb)
+{
+    return sa / (sa - sb);
+}
+
+static void lerp(const double a[3], const double b[3], double s, double out[3])
+{
     for (int i = 0; i < 3; i++) out[i] = a[i] + s * (b[i] - a[i]);
 }
 
-/* What receives the wet sub-triangles of a facet with unit normal n. */
-typedef void SubTriangleFn(void *ctx, const double a[3], const double b[3], const double c[3], const double n[3],
-                           int shell);
+/* What receives the wet sub-triangles (vertices, pressure q at them) of a
+ * facet with unit normal n. */
+typedef void SubTriangleFn(void *ctx, const double a[3], const double b[3], const double c[3], const double q[3],
+                           const double n[3], int shell);
 
-static void hydroSink(void *ctx, const double a[3], const double b[3], const double c[3], const double n[3],
-                      int shell)
+static void hydroSink(void *ctx, const double a[3], const double b[3], const double c[3], const double q[3],
+                      const double n[3], int shell)
 {
-    integrateTriangle(ctx, a, b, c, n, shell);
+    integrateTriangle(ctx, a, b, c, q, n, shell);
 }
 
 /* Exact clipping of a facet (vertices v, depths s below the local surface,
- * linear along the edges) at the free surface ("immersed surface capture"):
- * a vertex is wet when its depth is negative; a vertex exactly on the
- * surface bounds the wet part without adding to it. Cases: 0 wet vertices,
- * nothing; 3, the whole facet; 1, the corner triangle; 2, the quadrilateral
- * cut into two triangles. */
-static void clipFacet(const double *v[3], const double s[3], const double n[3], int shell, SubTriangleFn *sink,
-                      void *ctx)
+ * linear along the edges; a vertex quantity q interpolated alike) at the
+ * free surface ("immersed surface capture"): a vertex is wet when its depth
+ * is negative; a vertex exactly on the surface bounds the wet part without
+ * adding to it. Cases: 0 wet vertices, nothing; 3, the whole facet; 1, the
+ * corner triangle; 2, the quadrilateral cut into two triangles. */
+static void clipFacet(const double *v[3], const double s[3], const double q[3], const double n[3], int shell,
+                      SubTriangleFn *sink, void *ctx)
 {
     int wet = (s[0] < 0.0) + (s[1] < 0.0) + (s[2] < 0.0);
     if (wet == 0) return;
     if (wet == 3) {
-        sink(ctx, v[0], v[1], v[2], n, shell);
+        sink(ctx, v[0], v[1], v[2], q, n, shell);
         return;
     }
     /* vertex i0 is the odd one out: the single wet vertex (wet == 1) or the
@@ -138,13 +170,17 @@ static void clipFacet(const double *v[3], const double s[3], const double n[3], 
         if ((s[i] < 0.0) == (wet == 1)) i0 = i;
     int i1 = (i0 + 1) % 3, i2 = (i0 + 2) % 3;
     double p01[3], p02[3];
-    lerp(v[i0], v[i1], s[i0], s[i1], p01);
-    lerp(v[i0], v[i2], s[i0], s[i2], p02);
+    double c01 = crossing(s[i0], s[i1]), c02 = crossing(s[i0], s[i2]);
+    lerp(v[i0], v[i1], c01, p01);
+    lerp(v[i0], v[i2], c02, p02);
+    double q01 = q[i0] + c01 * (q[i1] - q[i0]), q02 = q[i0] + c02 * (q[i2] - q[i0]);
     if (wet == 1) {
-        sink(ctx, v[i0], p01, p02, n, shell);
+        const double qa[3] = {q[i0], q01, q02};
+        sink(ctx, v[i0], p01, p02, qa, n, shell);
     } else {
-        sink(ctx, p01, v[i1], v[i2], n, shell);
-        sink(ctx, p01, v[i2], p02, n, shell);
+        const double qa[3] = {q01, q[i1], q[i2]}, qb[3] = {q01, q[i2], q02};
+        sink(ctx, p01, v[i1], v[i2], qa, n, shell);
+        sink(ctx, p01, v[i2], p02, qb, n, shell);
     }
 }
 
@@ -152,9 +188,11 @@ static void clipTriangle(Pass *ps, int t)
 {
     const fc_Mesh *mesh = &ps->hull->mesh;
     const int *ix = mesh->tri[t];
+    for (int c = 0; c < 3; c++) vertexState(ps, ix[c]);
     const double *v[3] = {mesh->vert[ix[0]], mesh->vert[ix[1]], mesh->vert[ix[2]]};
-    const double s[3] = {vertexDepth(ps, ix[0]), vertexDepth(ps, ix[1]), vertexDepth(ps, ix[2])};
-    clipFacet(v, s, ps->hull->normal[t], mesh->shell[t], hydroSink, ps);
+    const double *d = ps->ws->depth, *p = ps->ws->pdyn;
+    const double s[3] = {d[ix[0]], d[ix[1]], d[ix[2]]}, q[3] = {p[ix[0]], p[ix[1]], p[ix[2]]};
+    clipFacet(v, s, q, ps->hull->normal[t], mesh->shell[t], hydroSink, ps);
 }
 
 /* extreme z_E of a node's box: Z + sum of k_j times lo_j or hi_j */
@@ -206,14 +244,7 @@ void fc_HydrostaticsNonlinear(const fc_Hull *hull, const fc_Pose *pose, const fc
         if (zmax < etaMin) {          /* wet whatever the surface does */
             addIntegrals(&ps, node);
             if (ps.fk)
-                for (int j = nd->first; j < nd->first + nd->count; j++) {
-                    int tr = hull->order[j];
-                    double w = hull->area[tr] / 3.0;
-                    const double *n = hull->normal[tr];
-                    const double nw[3] = {n[0] * w, n[1] * w, n[2] * w};
-                    for (int q = 0; q < 3; q++)
-                        fc_FroudeKrylovAccumulate(waves, rho, pose, t, hull->mid[tr][q], nw, &out->froudeKrylov);
-                }
+                for (int j = nd->first; j < nd->first + nd->count; j++) integrateWaveOnly(&ps, hull->order[j]);
             continue;
         }
         if (nd->child[0] < 0) {
@@ -237,10 +268,10 @@ typedef struct {
  * int x dV = int x z n_z dA, int y dV = int y z n_z dA,
  * int z dV = int z^2 / 2 n_z dA (E coordinates, outward n): quadratic, so the
  * midpoint-of-edges rule is exact. */
-static void volumeSink(void *ctx, const double a[3], const double b[3], const double c[3], const double n[3],
-                       int shell)
+static void volumeSink(void *ctx, const double a[3], const double b[3], const double c[3], const double q[3],
+                       const double n[3], int shell)
 {
-    (void)shell;
+    (void)shell, (void)q;
     VolumePass *vp = ctx;
     double ab[3], ac[3], x[3], nE[3];
     for (int i = 0; i < 3; i++) ab[i] = b[i] - a[i], ac[i] = c[i] - a[i];
@@ -270,7 +301,8 @@ void fc_DisplacedVolume(const fc_Hull *hull, const fc_Pose *pose, double *volume
         const int *ix = mesh->tri[t];
         const double *v[3] = {mesh->vert[ix[0]], mesh->vert[ix[1]], mesh->vert[ix[2]]};
         const double s[3] = {pose->X[2] + fc_Dot(k, v[0]), pose->X[2] + fc_Dot(k, v[1]), pose->X[2] + fc_Dot(k, v[2])};
-        clipFacet(v, s, hull->normal[t], mesh->shell[t], volumeSink, &vp);
+        const double q[3] = {0.0, 0.0, 0.0};
+        clipFacet(v, s, q, hull->normal[t], mesh->shell[t], volumeSink, &vp);
     }
     *volume = vp.volume;
     for (int i = 0; i < 3; i++) centroid[i] = vp.volume > 0.0 ? vp.moment[i] / vp.volume : 0.0;

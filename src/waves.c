@@ -1,5 +1,6 @@
 /* foilcat: regular second-order Stokes waves (H 39-40, model.md 3.8). */
 #include <math.h>
+#include <stddef.h>
 
 #include "waves.h"
 
@@ -61,13 +62,15 @@ typedef struct {
     double horizontal, vertical, dt;
 } Kinematics;
 
-static bool kinematics(const fc_Waves *w, double x, double y, double z, double t, Kinematics *out)
+static bool kinematics(const fc_Waves *w, double x, double y, double z, double t, Kinematics *out, double *etaOut)
 {
     double th = theta(w, x, y, t);
-    double eta = w->a * cos(th) + w->eta2 * cos(2.0 * th);
+    double s1 = sin(th), c1 = cos(th);
+    double s2 = 2.0 * s1 * c1, c2 = c1 * c1 - s1 * s1; /* sin 2th, cos 2th */
+    double eta = w->a * c1 + w->eta2 * c2;
+    if (etaOut) *etaOut = eta;
     if (z > eta) return false;
     const double k = w->k, om = w->omega, a = w->a;
-    double s1 = sin(th), c1 = cos(th), s2 = sin(2.0 * th), c2 = cos(2.0 * th);
     if (w->deep) {
         double zs = z - eta; /* Wheeler: the surface maps to z' = 0 */
         double e = exp(k * zs);
@@ -90,7 +93,7 @@ static bool kinematics(const fc_Waves *w, double x, double y, double z, double t
 void fc_WaveVelocity(const fc_Waves *w, double x, double y, double z, double t, double v[3])
 {
     Kinematics kin;
-    if (!w->active || !kinematics(w, x, y, z, t, &kin)) {
+    if (!w->active || !kinematics(w, x, y, z, t, &kin, NULL)) {
         v[0] = v[1] = v[2] = 0.0;
         return;
     }
@@ -99,10 +102,24 @@ void fc_WaveVelocity(const fc_Waves *w, double x, double y, double z, double t, 
     v[2] = kin.vertical;
 }
 
+static double dynamicPressure(double rho, const Kinematics *kin)
+{
+    /* (H 40) without its hydrostatic term [Pa] */
+    return -rho * kin->dt - 0.5 * rho * (kin->horizontal * kin->horizontal + kin->vertical * kin->vertical);
+}
+
 double fc_WaveDynamicPressure(const fc_Waves *w, double rho, double x, double y, double z, double t)
 {
     Kinematics kin;
-    if (!w->active || !kinematics(w, x, y, z, t, &kin)) return 0.0;
-    /* (H 40) without its hydrostatic term */
-    return -rho * kin.dt - 0.5 * rho * (kin.horizontal * kin.horizontal + kin.vertical * kin.vertical);
+    if (!w->active || !kinematics(w, x, y, z, t, &kin, NULL)) return 0.0;
+    return dynamicPressure(rho, &kin);
+}
+
+void fc_WaveSurfaceAndPressure(const fc_Waves *w, double rho, double x, double y, double z, double t, double *eta,
+                               double *pressure)
+{
+    Kinematics kin;
+    *eta = 0.0;
+    *pressure = 0.0;
+    if (w->active && kinematics(w, x, y, z, t, &kin, eta)) *pressure = dynamicPressure(rho, &kin);
 }

@@ -50,4 +50,9 @@ void fc_WaveVelocity(const fc_Waves *w, double x, double y, double z, double t, 
  * separate. */
 double fc_WaveDynamicPressure(const fc_Waves *w, double rho, double x, double y, double z, double t);
 
+/* The elevation at (x, y) and the dynamic pressure at (x, y, z), sharing
+ * the phase: what the hull integration needs at each mesh vertex. */
+void fc_WaveSurfaceAndPressure(const fc_Waves *w, double rho, double x, double y, double z, double t, double *eta,
+                               double *pressure);
+
 #endif

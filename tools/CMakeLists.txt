@@ -21,3 +21,8 @@ add_executable(fc_hullgen hullgen.c)
 target_compile_definitions(fc_hullgen PRIVATE FC_DEFAULT_CONFIG="${PROJECT_SOURCE_DIR}/resources/yacht.xml")
 target_link_libraries(fc_hullgen PRIVATE foilcat_model m)
 set_target_properties(fc_hullgen PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+# fc_hydrobench: cost of the hull pressure integration per evaluation and facet.
+add_executable(fc_hydrobench hydrobench.c)
+target_link_libraries(fc_hydrobench PRIVATE foilcat_model)
+target_compile_definitions(fc_hydrobench PRIVATE FC_DEFAULT_CONFIG="${PROJECT_SOURCE_DIR}/resources/yacht.xml")
