@@ -6,7 +6,8 @@
 #
 # Scenarios: straight; decay in heave, roll and pitch. For each scenario NAME:
 # results/NAME.csv (time series), results/NAME.json (metrics, as foilcat
-# --json prints them), results/NAME.png (heave, roll, pitch, speed).
+# --json prints them), results/NAME.txt (the master's own metrics table),
+# results/NAME.png (heave, roll, pitch, speed).
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$ROOT/tools/setup.sh"
@@ -31,8 +32,11 @@ for entry in "${SCENARIOS[@]}"; do
   name="${entry%%|*}"
   read -r -a args <<< "${entry#*|}"
   echo "main: foilcat ${args[*]}"
-  rm -f "$RES/$name.csv" "$RES/$name.json"
-  if "$MASTER" "${args[@]}" --out "$RES/$name.csv" --json > "$RES/$name.json"; then
+  rm -f "$RES/$name.csv" "$RES/$name.json" "$RES/$name.txt"
+  # once for the metrics as JSON (full precision) and the CSV, once for the
+  # master's own table, which also names the units
+  if "$MASTER" "${args[@]}" --out "$RES/$name.csv" --json > "$RES/$name.json" &&
+     "$MASTER" "${args[@]}" > "$RES/$name.txt"; then
     ran+=("$name")
   else
     echo "main: scenario $name failed (foilcat ${args[*]})" >&2
@@ -60,6 +64,33 @@ def fmt(v):
         return json.dumps(v)
     return str(v)
 
+def units_of(path):
+    """metric -> unit from the master's table ("  key  value unit" lines)."""
+    units = {}
+    try:
+        with open(path) as f:
+            lines = f.read().splitlines()
+    except OSError:
+        return units
+    group = ""
+    for line in lines[1:]:
+        parts = line.split()
+        if len(parts) == 1 and not line.startswith("    "):
+            group = parts[0].rstrip(":") + "."
+        elif len(parts) >= 2:
+            key = parts[0]
+            units[key] = " ".join(parts[2:])
+            units[group + key] = units[key]
+    return units
+
+def flatten(prefix, d):
+    for key, value in d.items():
+        full = f"{prefix}{key}"
+        if isinstance(value, dict):
+            yield from flatten(full + ".", value)
+        else:
+            yield full, value
+
 rows = []
 for name in names:
     path = os.path.join(res, name + ".json")
@@ -67,34 +98,31 @@ for name in names:
         with open(path) as f:
             metrics = json.load(f)
     except (OSError, ValueError) as e:
-        rows.append((name, "(unreadable metrics)", str(e)))
+        rows.append((name, "(unreadable metrics)", str(e), ""))
         continue
     if not isinstance(metrics, dict):
         metrics = {"value": metrics}
-    def flatten(prefix, d):
-        for key, value in d.items():
-            full = f"{prefix}{key}"
-            if isinstance(value, dict):
-                yield from flatten(full + ".", value)
-            else:
-                yield full, value
+    units = units_of(os.path.join(res, name + ".txt"))
     for key, value in flatten("", metrics):
-        rows.append((name, key, fmt(value)))
+        unit = units.get(key, units.get(key.rsplit(".", 1)[-1], ""))
+        rows.append((name, key, fmt(value), unit))
 
-w0 = max([len("scenario")] + [len(r[0]) for r in rows])
-w1 = max([len("metric")] + [len(r[1]) for r in rows])
-w2 = max([len("value")] + [len(r[2]) for r in rows])
-line = f"+-{'-' * w0}-+-{'-' * w1}-+-{'-' * w2}-+"
+heads = ("scenario", "metric", "value", "unit")
+w = [max([len(heads[i])] + [len(r[i]) for r in rows]) for i in range(4)]
+line = "+-" + "-+-".join("-" * n for n in w) + "-+"
+def show(cells):
+    a, b, c, d = cells
+    print(f"| {a:<{w[0]}} | {b:<{w[1]}} | {c:>{w[2]}} | {d:<{w[3]}} |")
 print()
 print(line)
-print(f"| {'scenario':<{w0}} | {'metric':<{w1}} | {'value':>{w2}} |")
+show(heads)
 print(line)
 prev = None
-for scen, key, value in rows:
-    if prev is not None and scen != prev:
+for r in rows:
+    if prev is not None and r[0] != prev:
         print(line)
-    print(f"| {scen if scen != prev else '':<{w0}} | {key:<{w1}} | {value:>{w2}} |")
-    prev = scen
+    show((r[0] if r[0] != prev else "",) + r[1:])
+    prev = r[0]
 print(line)
 print()
 PYEOF

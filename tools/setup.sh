@@ -12,7 +12,8 @@
 #   3. configures build/ with CMake (first run only) and builds it (-j2).
 #
 # Environment: FC_JOBS (default 2) parallel build jobs; FC_BUILD_TYPE (default
-# RelWithDebInfo) for the first configure; FC_SKIP_BUILD=1 stops after step 2.
+# RelWithDebInfo) for the first configure; FC_SKIP_BUILD=1 stops after step 2;
+# FC_VERBOSE=1 shows the build's output (otherwise in build/build.log).
 set -euo pipefail
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -115,5 +116,16 @@ if [ ! -f "$BUILD/CMakeCache.txt" ] || { [ ! -f "$BUILD/Makefile" ] && [ ! -f "$
   say "configuring build/"
   "$CMAKE" -S "$ROOT" -B "$BUILD" -DCMAKE_BUILD_TYPE="${FC_BUILD_TYPE:-RelWithDebInfo}"
 fi
-say "building build/ (-j$JOBS)"
-"$CMAKE" --build "$BUILD" -j "$JOBS"
+# The build's output goes to build/build.log (FC_VERBOSE=1: to the terminal);
+# its tail is shown when it fails.
+if [ "${FC_VERBOSE:-0}" = 1 ]; then
+  say "building build/ (-j$JOBS)"
+  "$CMAKE" --build "$BUILD" -j "$JOBS"
+else
+  say "building build/ (-j$JOBS; log in build/build.log)"
+  if ! "$CMAKE" --build "$BUILD" -j "$JOBS" > "$BUILD/build.log" 2>&1; then
+    tail -n 60 "$BUILD/build.log" >&2
+    die "build failed (full log: build/build.log)"
+  fi
+fi
+say "build up to date"

@@ -106,22 +106,29 @@ def test_every_variable_reads_with_its_declared_type(importer, model_description
 
 def test_parameters_and_inputs_accept_their_start_values(importer, model_description):
     problems = []
+    accepted = []
     with importer.instance("instantiated") as s:
         for v in variables(model_description):
             if v.causality not in ("parameter", "input") or v.start is None:
                 continue
             try:
                 set_(s, v.type, v.valueReference, parse_start(v.type, v.start))
+                accepted.append(v)
             except FMICallException as e:
-                problems.append(f"{v.name}: set to its start {v.start!r}: {e}")
-        if not problems:
-            s.setupExperiment(startTime=0.0)
-            s.enterInitializationMode()
-            for v in variables(model_description):
-                if v.causality in ("parameter", "input") and v.start is not None:
-                    value = get(s, v.type, v.valueReference)
-                    if not same(v.type, parse_start(v.type, v.start), value):
-                        problems.append(f"{v.name}: set {v.start!r}, reads {value!r}")
+                problems.append(f"{v.name}: set to its start {v.start!r} before initialisation: {e}")
+        if len(accepted) == len(problems) == 0:
+            pytest.fail("no parameter or input with a start value")
+    # a failed set may leave the instance in the error state: read back the
+    # accepted ones on a fresh instance that is given only those
+    with importer.instance("instantiated") as s:
+        for v in accepted:
+            set_(s, v.type, v.valueReference, parse_start(v.type, v.start))
+        s.setupExperiment(startTime=0.0)
+        s.enterInitializationMode()
+        for v in accepted:
+            value = get(s, v.type, v.valueReference)
+            if not same(v.type, parse_start(v.type, v.start), value):
+                problems.append(f"{v.name}: set {v.start!r}, reads {value!r}")
     assert problems == [], "\n".join(problems)
 
 
