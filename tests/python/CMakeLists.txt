@@ -18,14 +18,15 @@ foreach(t fmu_package foilcat)
   endif()
 endforeach()
 if(_fc_py_targets)
-  add_test(NAME python_build_fmu
+  add_test(NAME python.build_fmu
            COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target ${_fc_py_targets})
-  set_tests_properties(python_build_fmu PROPERTIES FIXTURES_SETUP fc_fmu_built)
+  set_tests_properties(python.build_fmu PROPERTIES FIXTURES_SETUP fc_fmu_built LABELS python)
 endif()
 
-add_test(NAME python_fmpy
+add_test(NAME python.fmpy
          COMMAND ${FC_PYTHON} -m pytest ${CMAKE_CURRENT_SOURCE_DIR} -q -p no:cacheprovider)
-set_tests_properties(python_fmpy PROPERTIES
+set_tests_properties(python.fmpy PROPERTIES
   ENVIRONMENT "FOILCAT_FMU=${FC_FMU_PATH};FOILCAT_MASTER=${FC_MASTER_PATH};PYTHONDONTWRITEBYTECODE=1"
   FIXTURES_REQUIRED fc_fmu_built
-  TIMEOUT 600)
+  TIMEOUT 600
+  LABELS python)
