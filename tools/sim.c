@@ -161,6 +161,8 @@ static void fcm_logger(fmi2ComponentEnvironment env, fmi2String instanceName,
         (void)vsnprintf(buf, sizeof buf, message, ap);
         va_end(ap);
     }
+    for (char *p = buf; *p != '\0'; p++) /* one line per message on stderr */
+        if (*p == '\n' || *p == '\r') *p = ' ';
     if (e == NULL || e->debug || status >= fmi2Warning)
         fprintf(stderr, "[%s] %s\n", category ? category : "(no category)", buf);
     if (e != NULL && status >= fmi2Warning) {
@@ -168,8 +170,6 @@ static void fcm_logger(fmi2ComponentEnvironment env, fmi2String instanceName,
         if (n >= sizeof e->last) n = sizeof e->last - 1;
         memcpy(e->last, buf, n);
         e->last[n] = '\0';
-        for (char *p = e->last; *p != '\0'; p++)
-            if (*p == '\n' || *p == '\r') *p = ' ';
     }
 }
 
