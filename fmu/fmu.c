@@ -54,8 +54,10 @@ typedef struct {
 } VarInfo;
 
 static const VarInfo VARS[VR_COUNT] = {
-#define FC_REAL(id, name, c, v, i, start, min, max, unit, desc, bind) {name, T_REAL, c, v, min, max},
-#define FC_INTEGER(id, name, c, v, i, start, min, max, desc, bind) {name, T_INTEGER, c, v, min, max},
+/* FC_NOLIMIT (+inf) in a min slot means no lower limit */
+#define LOWER(min) ((min) == FC_NOLIMIT ? -FC_NOLIMIT : (min))
+#define FC_REAL(id, name, c, v, i, start, min, max, unit, desc, bind) {name, T_REAL, c, v, LOWER(min), max},
+#define FC_INTEGER(id, name, c, v, i, start, min, max, desc, bind) {name, T_INTEGER, c, v, LOWER(min), max},
 #define FC_BOOLEAN(id, name, c, v, i, start, desc, bind) {name, T_BOOLEAN, c, v, 0, 1},
 #define FC_STRING(id, name, c, v, i, start, desc, bind) {name, T_STRING, c, v, 0, 0},
 #include "variables.def"
@@ -63,6 +65,7 @@ static const VarInfo VARS[VR_COUNT] = {
 #undef FC_INTEGER
 #undef FC_BOOLEAN
 #undef FC_STRING
+#undef LOWER
 };
 
 static const char *const TYPE_NAME[] = {"Real", "Integer", "Boolean", "String"};
