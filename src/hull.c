@@ -16,6 +16,8 @@
 
 #define LEAF_SIZE 8
 
+static const double SPLIT_WEIGHT[3] = {0.1, 0.1, 1.0};
+
 /* ------------------------------------------------------------ hierarchy */
 
 typedef struct {
@@ -89,9 +91,17 @@ static void buildNode(fc_Hull *h, SortItem *items, double (*centroid)[3], int se
         for (int i = 0; i < 3; i++) clo[i] = fmin(clo[i], centroid[t][i]), chi[i] = fmax(chi[i], centroid[t][i]);
     }
     if (count <= LEAF_SIZE) return;
+    /* Split across the direction in which the box matters most: a node costs
+     * a descent when its extent along the earth vertical straddles the
+     * surface, and that extent is dz + |theta| dx + |phi| dy for pitch theta
+     * and roll phi; SPLIT_WEIGHT stands for the small angles of a floating
+     * yacht. Slabs thin in z keep fully wet and fully dry groups apart. */
     int axis = 0;
-    for (int i = 1; i < 3; i++)
-        if (chi[i] - clo[i] > chi[axis] - clo[axis]) axis = i;
+    double best = -1.0;
+    for (int i = 0; i < 3; i++) {
+        double e = (chi[i] - clo[i]) * SPLIT_WEIGHT[i];
+        if (e > best) best = e, axis = i;
+    }
     for (int j = first; j < first + count; j++) items[j].key = centroid[items[j].tri][axis];
     qsort(items + first, (size_t)count, sizeof *items, byKey);
     int half = count / 2;
@@ -158,9 +168,10 @@ fc_HydroWorkspace *fc_HydroWorkspaceCreate(const fc_Hull *hull)
     ws->stamp = calloc((size_t)ws->nvert, sizeof *ws->stamp);
     ws->depth = malloc((size_t)ws->nvert * sizeof *ws->depth);
     ws->pdyn = malloc((size_t)ws->nvert * sizeof *ws->pdyn);
+    ws->zE = malloc((size_t)ws->nvert * sizeof *ws->zE);
     ws->stackSize = hull->nnode + 1;
     ws->stack = malloc((size_t)ws->stackSize * sizeof *ws->stack);
-    if (!ws->stamp || !ws->depth || !ws->pdyn || !ws->stack) {
+    if (!ws->stamp || !ws->depth || !ws->pdyn || !ws->zE || !ws->stack) {
         fc_HydroWorkspaceDestroy(ws);
         return NULL;
     }
@@ -171,6 +182,7 @@ void fc_HydroWorkspaceDestroy(fc_HydroWorkspace *ws)
 {
     if (!ws) return;
     free(ws->stack);
+    free(ws->zE);
     free(ws->pdyn);
     free(ws->depth);
     free(ws->stamp);
@@ -335,6 +347,8 @@ void fc_HullDestroy(fc_Hull *h)
     free(h->integral);
     free(h->node);
     free(h->order);
+    free(h->vmom);
+    free(h->an3);
     free(h->mid);
     free(h->area);
     free(h->normal);
@@ -342,9 +356,8 @@ void fc_HullDestroy(fc_Hull *h)
     free(h);
 }
 
-fc_Hull *fc_HullFromMesh(fc_Mesh *mesh, const fc_Config *cfg, char *err, size_t errSize)
+fc_Hull *fc_HullBuild(fc_Mesh *mesh, const double g[3], const char *name, char *err, size_t errSize)
 {
-    const char *name = cfg->meshFile[0] ? cfg->meshFile : "hull mesh";
     fc_Hull *h = calloc(1, sizeof *h);
     if (!h) {
         fc_MeshFree(mesh);
@@ -353,25 +366,25 @@ fc_Hull *fc_HullFromMesh(fc_Mesh *mesh, const fc_Config *cfg, char *err, size_t 
     }
     h->mesh = *mesh;
     memset(mesh, 0, sizeof *mesh);
-    fc_HydroWorkspace *ws = NULL;
     if (h->mesh.nshell > FC_MAX_SHELLS) {
         fc_SetError(err, errSize, "%s: %d closed shells, at most %d are supported", name, h->mesh.nshell,
                     FC_MAX_SHELLS);
         goto fail;
     }
-    fc_MassProperties mp = fc_MassCompose(cfg->component, FC_COMPONENT_COUNT);
-    memcpy(h->g, mp.cg, sizeof h->g);
+    memcpy(h->g, g, sizeof h->g);
     /* body coordinates: origin at G */
     for (int i = 0; i < h->mesh.nvert; i++)
-        for (int j = 0; j < 3; j++) h->mesh.vert[i][j] -= mp.cg[j];
-    for (int j = 0; j < 3; j++) h->mesh.lo[j] -= mp.cg[j], h->mesh.hi[j] -= mp.cg[j];
+        for (int j = 0; j < 3; j++) h->mesh.vert[i][j] -= g[j];
+    for (int j = 0; j < 3; j++) h->mesh.lo[j] -= g[j], h->mesh.hi[j] -= g[j];
 
     const int nt = h->mesh.ntri;
     h->normal = malloc((size_t)nt * sizeof *h->normal);
     h->area = malloc((size_t)nt * sizeof *h->area);
     h->mid = malloc((size_t)nt * sizeof *h->mid);
     h->order = malloc((size_t)nt * sizeof *h->order);
-    if (!h->normal || !h->area || !h->mid || !h->order) {
+    h->an3 = malloc((size_t)nt * sizeof *h->an3);
+    h->vmom = malloc((size_t)nt * sizeof *h->vmom);
+    if (!h->normal || !h->area || !h->mid || !h->order || !h->an3 || !h->vmom) {
         fc_SetError(err, errSize, "%s: out of memory", name);
         goto fail;
     }
@@ -389,12 +402,31 @@ fc_Hull *fc_HullFromMesh(fc_Mesh *mesh, const fc_Config *cfg, char *err, size_t 
             h->mid[t][1][i] = 0.5 * (b[i] + c[i]);
             h->mid[t][2][i] = 0.5 * (c[i] + a[i]);
         }
+        for (int i = 0; i < 3; i++) h->an3[t][i] = h->area[t] / 3.0 * h->normal[t][i];
+        /* midpoint j joins vertices j and j + 1: vertex v touches midpoints v and v - 1 */
+        for (int v = 0; v < 3; v++) {
+            double msum[3];
+            for (int i = 0; i < 3; i++) msum[i] = (h->area[t] / 6.0) * (h->mid[t][v][i] + h->mid[t][(v + 2) % 3][i]);
+            fc_Cross(msum, h->normal[t], h->vmom[t][v]);
+        }
     }
     if (!buildHierarchy(h)) {
         fc_SetError(err, errSize, "%s: out of memory", name);
         goto fail;
     }
-    ws = fc_HydroWorkspaceCreate(h);
+    return h;
+fail:
+    fc_HullDestroy(h);
+    return NULL;
+}
+
+fc_Hull *fc_HullFromMesh(fc_Mesh *mesh, const fc_Config *cfg, char *err, size_t errSize)
+{
+    const char *name = cfg->meshFile[0] ? cfg->meshFile : "hull mesh";
+    fc_MassProperties mp = fc_MassCompose(cfg->component, FC_COMPONENT_COUNT);
+    fc_Hull *h = fc_HullBuild(mesh, mp.cg, name, err, errSize);
+    if (!h) return NULL;
+    fc_HydroWorkspace *ws = fc_HydroWorkspaceCreate(h);
     if (!ws) {
         fc_SetError(err, errSize, "%s: out of memory", name);
         goto fail;

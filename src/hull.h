@@ -41,6 +41,11 @@ struct fc_Hull {
     double (*normal)[3];   /* unit outward normal per triangle */
     double *area;          /* per triangle [m^2] */
     double (*mid)[3][3];   /* the three edge midpoints per triangle [m] */
+    /* For a facet with a linear pressure p_i at its vertices, the midpoint
+     * rule gives F = -(A / 3) n sum p_i and M = -sum p_i V_i with
+     * V_i = (A / 6) (m_ij + m_ki) x n (m the midpoints of the edges at i). */
+    double (*an3)[3];      /* (A / 3) n per triangle [m^2] */
+    double (*vmom)[3][3];  /* V_i per triangle and vertex [m^3] */
     int *order;            /* triangles in BVH leaf order */
     fc_BvhNode *node;
     fc_SurfaceIntegrals *integral; /* per node */
@@ -57,7 +62,12 @@ struct fc_Hull {
     double wettedRestShell[FC_MAX_SHELLS];
 };
 
-/* The same from a mesh already loaded (taken over: the hull frees it). */
+/* The geometry alone: the mesh (taken over: the hull frees it, also on
+ * failure) moved to body coordinates about g (yacht frame) and its
+ * hierarchy; no equilibrium (zEq and the stiffness stay zero). */
+fc_Hull *fc_HullBuild(fc_Mesh *mesh, const double g[3], const char *name, char *err, size_t errSize);
+
+/* Geometry and statics from a mesh already loaded (taken over). */
 fc_Hull *fc_HullFromMesh(fc_Mesh *mesh, const fc_Config *cfg, char *err, size_t errSize);
 
 /* Scratch memory of one model: per-vertex caches and the traversal stack. */
@@ -66,6 +76,7 @@ typedef struct {
     unsigned stampNow;
     unsigned *stamp;  /* the evaluation a vertex cache entry belongs to */
     double *depth;    /* z_E - eta at the vertex [m] (< 0 wet) */
+    double *zE;       /* earth elevation of the vertex [m] */
     double *pdyn;     /* dynamic wave pressure at the vertex [Pa] */
     int *stack;
     int stackSize;

@@ -70,6 +70,7 @@ static void vertexState(Pass *ps, int i)
     for (int j = 0; j < 3; j++) e[j] += ps->pose->X[j];
     if (ps->waves->active) fc_WaveSurfaceAndPressure(ps->waves, ps->rho, e[0], e[1], e[2], ps->t, &eta, &p);
     ws->depth[i] = e[2] - eta;
+    ws->zE[i] = e[2];
     ws->pdyn[i] = p;
     ws->stamp[i] = ws->stampNow;
 }
@@ -110,20 +111,26 @@ static void integrateTriangle(Pass *ps, const double a[3], const double b[3], co
     }
 }
 
-/* The same for the Froude-Krylov part alone, on a whole facet. */
+/* F = -(A / 3) n sum p_i, M = -sum p_i V_i on a whole facet t with vertex
+ * pressures p (the midpoint rule of a linear pressure, see hull.h). */
+static void addWholeFacet(const fc_Hull *h, int t, const double p[3], fc_Wrench *acc)
+{
+    const double sum = p[0] + p[1] + p[2];
+    const double(*V)[3] = (const double(*)[3])h->vmom[t];
+    for (int i = 0; i < 3; i++) {
+        acc->f[i] -= sum * h->an3[t][i];
+        acc->f[3 + i] -= p[0] * V[0][i] + p[1] * V[1][i] + p[2] * V[2][i];
+    }
+}
+
+/* The Froude-Krylov part alone on a whole facet (in a fully wet group). */
 static void integrateWaveOnly(Pass *ps, int t)
 {
-    const fc_Hull *h = ps->hull;
-    const int *ix = h->mesh.tri[t];
+    const int *ix = ps->hull->mesh.tri[t];
     for (int c = 0; c < 3; c++) vertexState(ps, ix[c]);
-    const double *q = ps->ws->pdyn, w = h->area[t] / 3.0, *n = h->normal[t];
-    const double qm[3] = {0.5 * (q[ix[0]] + q[ix[1]]), 0.5 * (q[ix[1]] + q[ix[2]]), 0.5 * (q[ix[2]] + q[ix[0]])};
-    fc_Wrench *fk = &ps->out->froudeKrylov;
-    for (int j = 0; j < 3; j++) {
-        double dG[3] = {-qm[j] * w * n[0], -qm[j] * w * n[1], -qm[j] * w * n[2]}, dN[3];
-        fc_Cross(h->mid[t][j], dG, dN);
-        for (int i = 0; i < 3; i++) fk->f[i] += dG[i], fk->f[3 + i] += dN[i];
-    }
+    const double *q = ps->ws->pdyn;
+    const double p[3] = {q[ix[0]], q[ix[1]], q[ix[2]]};
+    addWholeFacet(ps->hull, t, p, &ps->out->froudeKrylov);
 }
 
 /* where the depth, linear along the edge from a to b, is zero */
@@ -184,14 +191,37 @@ static void clipFacet(const double *v[3], const double s[3], const double q[3], 
     }
 }
 
+/* A facet wholly under the surface, from its vertices' states. */
+static void integrateWhole(Pass *ps, int t)
+{
+    const fc_Hull *h = ps->hull;
+    const int *ix = h->mesh.tri[t];
+    const double *z = ps->ws->zE, rg = ps->rho * ps->g;
+    const double p[3] = {-rg * z[ix[0]], -rg * z[ix[1]], -rg * z[ix[2]]}; /* (H 15) [Pa] */
+    ps->out->wetted += h->area[t];
+    ps->out->wettedShell[h->mesh.shell[t]] += h->area[t];
+    addWholeFacet(h, t, p, &ps->out->hydrostatic);
+    if (ps->fk) {
+        const double *q = ps->ws->pdyn;
+        const double pq[3] = {q[ix[0]], q[ix[1]], q[ix[2]]};
+        addWholeFacet(h, t, pq, &ps->out->froudeKrylov);
+    }
+}
+
 static void clipTriangle(Pass *ps, int t)
 {
     const fc_Mesh *mesh = &ps->hull->mesh;
     const int *ix = mesh->tri[t];
     for (int c = 0; c < 3; c++) vertexState(ps, ix[c]);
-    const double *v[3] = {mesh->vert[ix[0]], mesh->vert[ix[1]], mesh->vert[ix[2]]};
     const double *d = ps->ws->depth, *p = ps->ws->pdyn;
-    const double s[3] = {d[ix[0]], d[ix[1]], d[ix[2]]}, q[3] = {p[ix[0]], p[ix[1]], p[ix[2]]};
+    const double s[3] = {d[ix[0]], d[ix[1]], d[ix[2]]};
+    if (s[0] < 0.0 && s[1] < 0.0 && s[2] < 0.0) {
+        integrateWhole(ps, t);
+        return;
+    }
+    if (s[0] >= 0.0 && s[1] >= 0.0 && s[2] >= 0.0) return;
+    const double *v[3] = {mesh->vert[ix[0]], mesh->vert[ix[1]], mesh->vert[ix[2]]};
+    const double q[3] = {p[ix[0]], p[ix[1]], p[ix[2]]};
     clipFacet(v, s, q, ps->hull->normal[t], mesh->shell[t], hydroSink, ps);
 }
 

@@ -83,11 +83,20 @@ static const char *failureText(int code)
 /* dy/dt at (t, y). Returns FAIL_NONE, or why the state is outside the
  * model's validity: a capsize, a pitch-pole (which also keeps the Euler
  * angles away from their singularity at 90 deg), non-finite values. */
+static int stateFailure(const double *y)
+{
+    for (int i = 0; i < FC_NSTATE; i++)
+        if (!isfinite(y[i])) return FAIL_NONFINITE;
+    if (!(fabs(y[3]) < FC_ROLL_LIMIT)) return FAIL_CAPSIZE;
+    if (!(fabs(y[4]) < FC_PITCH_LIMIT)) return FAIL_PITCHPOLE;
+    return FAIL_NONE;
+}
+
 static int evaluate(const fc_Model *m, double t, const double *y, double *ydot, Evaluation *ev)
 {
     const double *eta = y, *nu = y + 6, *act = y + 12;
-    if (!(fabs(eta[3]) < FC_ROLL_LIMIT)) return isfinite(eta[3]) ? FAIL_CAPSIZE : FAIL_NONFINITE;
-    if (!(fabs(eta[4]) < FC_PITCH_LIMIT)) return isfinite(eta[4]) ? FAIL_PITCHPOLE : FAIL_NONFINITE;
+    int bad = stateFailure(y);
+    if (bad != FAIL_NONE) return bad;
     fc_Kinematics k = {eta, nu, fc_RotationEB(eta[3], eta[4], eta[5]), t};
     fc_Mat3 T;
     if (!fc_EulerRateMatrix(eta[3], eta[4], &T)) return FAIL_PITCHPOLE;
@@ -335,8 +344,7 @@ fc_Status fc_ModelAdvance(fc_Model *m, double tEnd)
     m->failure = FAIL_NONE;
     fc_Status st = fc_IntegratorAdvance(m->integrator, m->t, tEnd, m->y, m->restart);
     if (st == FC_OK) {
-        Evaluation ev;
-        int code = evaluate(m, tEnd, m->y, NULL, &ev);
+        int code = stateFailure(m->y);
         if (code != FAIL_NONE) m->failure = code, st = FC_DISCARD;
     }
     if (st != FC_OK) {

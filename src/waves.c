@@ -62,14 +62,17 @@ typedef struct {
     double horizontal, vertical, dt;
 } Kinematics;
 
-static bool kinematics(const fc_Waves *w, double x, double y, double z, double t, Kinematics *out, double *etaOut)
+/* false above the surface, unless `extend`: then the stretched field is
+ * continued above it (z' > 0). */
+static bool kinematics(const fc_Waves *w, double x, double y, double z, double t, Kinematics *out, double *etaOut,
+                       bool extend)
 {
     double th = theta(w, x, y, t);
     double s1 = sin(th), c1 = cos(th);
     double s2 = 2.0 * s1 * c1, c2 = c1 * c1 - s1 * s1; /* sin 2th, cos 2th */
     double eta = w->a * c1 + w->eta2 * c2;
     if (etaOut) *etaOut = eta;
-    if (z > eta) return false;
+    if (z > eta && !extend) return false;
     const double k = w->k, om = w->omega, a = w->a;
     if (w->deep) {
         double zs = z - eta; /* Wheeler: the surface maps to z' = 0 */
@@ -93,7 +96,7 @@ static bool kinematics(const fc_Waves *w, double x, double y, double z, double t
 void fc_WaveVelocity(const fc_Waves *w, double x, double y, double z, double t, double v[3])
 {
     Kinematics kin;
-    if (!w->active || !kinematics(w, x, y, z, t, &kin, NULL)) {
+    if (!w->active || !kinematics(w, x, y, z, t, &kin, NULL, false)) {
         v[0] = v[1] = v[2] = 0.0;
         return;
     }
@@ -111,7 +114,7 @@ static double dynamicPressure(double rho, const Kinematics *kin)
 double fc_WaveDynamicPressure(const fc_Waves *w, double rho, double x, double y, double z, double t)
 {
     Kinematics kin;
-    if (!w->active || !kinematics(w, x, y, z, t, &kin, NULL)) return 0.0;
+    if (!w->active || !kinematics(w, x, y, z, t, &kin, NULL, false)) return 0.0;
     return dynamicPressure(rho, &kin);
 }
 
@@ -121,5 +124,5 @@ void fc_WaveSurfaceAndPressure(const fc_Waves *w, double rho, double x, double y
     Kinematics kin;
     *eta = 0.0;
     *pressure = 0.0;
-    if (w->active && kinematics(w, x, y, z, t, &kin, eta)) *pressure = dynamicPressure(rho, &kin);
+    if (w->active && kinematics(w, x, y, z, t, &kin, eta, true)) *pressure = dynamicPressure(rho, &kin);
 }

@@ -51,7 +51,11 @@ void fc_WaveVelocity(const fc_Waves *w, double x, double y, double z, double t, 
 double fc_WaveDynamicPressure(const fc_Waves *w, double rho, double x, double y, double z, double t);
 
 /* The elevation at (x, y) and the dynamic pressure at (x, y, z), sharing
- * the phase: what the hull integration needs at each mesh vertex. */
+ * the phase: what the hull integration needs at each mesh vertex. Above the
+ * surface the stretched pressure is continued (not zeroed), so that its
+ * linear interpolation along an edge that crosses the surface gives the
+ * surface value at the crossing: the force then varies continuously as
+ * vertices emerge and submerge. */
 void fc_WaveSurfaceAndPressure(const fc_Waves *w, double rho, double x, double y, double z, double t, double *eta,
                                double *pressure);
 
