@@ -288,6 +288,15 @@ static bool loadConfig(Instance *I, const char *name, fc_Config *cfg, fc_Hull **
         logMessage(I, fmi2Error, "config: %s: hull: %s", path, err);
         return false;
     }
+    fc_HullInfo info;
+    fc_HullDescribe(*hull, &info);
+    if (info.degenerate > 0)
+        logMessage(I, fmi2Warning, "%s: %d degenerate facets dropped", cfg->meshFile, info.degenerate);
+    logMessage(I, fmi2OK,
+               "%s: %d facets in %d shells; equilibrium draft %.4f m, trim %.4f deg, S_w0 %.3f m2, "
+               "C33 %.6g N/m, C44 %.6g N.m/rad, C55 %.6g N.m/rad, C35 %.6g N/rad",
+               cfg->meshFile, info.facets, info.shells, info.draft, info.pitch * 57.29577951308232,
+               info.wettedSurface, info.linear.heave, info.linear.roll, info.linear.pitch, info.linear.heavePitch);
     return true;
 }
 

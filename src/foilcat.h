@@ -261,6 +261,20 @@ typedef struct fc_Hull fc_Hull;
 fc_Hull *fc_HullCreate(const fc_Config *cfg, char *err, size_t errSize);
 void fc_HullDestroy(fc_Hull *hull);
 
+/* What the mesh gives at static equilibrium, for messages and reports. */
+typedef struct {
+    int facets, shells;
+    int degenerate;       /* facets dropped at load */
+    double draft;         /* depth of the lowest point at equilibrium [m] */
+    double heave, roll, pitch; /* equilibrium pose of G [m, rad] */
+    double wettedSurface; /* S_w0 [m^2] */
+    double volume;        /* displaced volume [m^3] */
+    fc_LinearHydrostatics linear;
+    double gmT, gmL;      /* metacentric heights [m] */
+} fc_HullInfo;
+
+void fc_HullDescribe(const fc_Hull *hull, fc_HullInfo *info);
+
 /* Builds a model at t0 in static equilibrium plus the initial offsets of def.
  * `hull` (borrowed, must outlive the model) gives the hydrostatics and the
  * equilibrium; NULL builds a model with the linear hydrostatics of

@@ -464,3 +464,9 @@ fc_Hull *fc_HullCreate(const fc_Config *cfg, char *err, size_t errSize)
     if (fc_MeshLoadSTL(cfg->meshFile, &mesh, err, errSize) != FC_OK) return NULL;
     return fc_HullFromMesh(&mesh, cfg, err, errSize);
 }
+
+void fc_HullDescribe(const fc_Hull *h, fc_HullInfo *info)
+{
+    *info = (fc_HullInfo){h->mesh.ntri, h->mesh.nshell, h->mesh.degenerate, -(h->zEq + h->mesh.lo[2]), h->zEq,
+                          h->rollEq, h->pitchEq, h->wettedRest, h->volume, h->linear, h->gmT, h->gmL};
+}
