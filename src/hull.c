@@ -16,7 +16,7 @@
 
 #define LEAF_SIZE 8
 
-static const double SPLIT_WEIGHT[3] = {0.1, 0.1, 1.0};
+static const double SPLIT_WEIGHT[3] = {0.05, 0.05, 1.0};
 
 /* ------------------------------------------------------------ hierarchy */
 

@@ -216,30 +216,46 @@ static long adaptiveSteps(const fc_Integrator *in)
     return nst;
 }
 
+static bool reinit(fc_Integrator *in, double t, const double *y)
+{
+    in->stepsBase += adaptiveSteps(in);
+    memcpy(N_VGetArrayPointer(in->y), y, (size_t)in->def.n * sizeof(double));
+    int flag = in->def.kind == FC_SOLVER_ARKODE_ERK ? ERKStepReInit(in->mem, sunRhs, t, in->y)
+                                                    : CVodeReInit(in->mem, t, in->y);
+    in->initialised = flag >= 0;
+    if (!in->initialised)
+        fc_Log(&in->def.logger, FC_LOG_WARNING, "solver re-initialisation at t = %.17g failed (%d)", t, flag);
+    return in->initialised;
+}
+
+/* One attempt to reach tEnd. Without a stop time the solver may step past
+ * tEnd and return y(tEnd) by its own interpolation, keeping its step size
+ * and order across communication points (a stop time at every point
+ * shortens the step that lands on it). That is valid because the inputs
+ * are the same on both sides of tEnd unless a restart follows. */
+static int evolve(fc_Integrator *in, double tEnd, bool stopAtEnd, sunrealtype *tret)
+{
+    const bool erk = in->def.kind == FC_SOLVER_ARKODE_ERK;
+    int flag = 0;
+    if (stopAtEnd) flag = erk ? ERKStepSetStopTime(in->mem, tEnd) : CVodeSetStopTime(in->mem, tEnd);
+    if (flag >= 0)
+        flag = erk ? ERKStepEvolve(in->mem, tEnd, in->y, tret, ARK_NORMAL) : CVode(in->mem, tEnd, in->y, tret, CV_NORMAL);
+    return flag;
+}
+
 static fc_Status advanceAdaptive(fc_Integrator *in, double t, double tEnd, double *y, bool restart)
 {
     const int n = in->def.n;
     double *yv = N_VGetArrayPointer(in->y);
-    const bool erk = in->def.kind == FC_SOLVER_ARKODE_ERK;
-    if (restart || !in->initialised) {
-        in->stepsBase += adaptiveSteps(in);
-        memcpy(yv, y, (size_t)n * sizeof(double));
-        int flag = erk ? ERKStepReInit(in->mem, sunRhs, t, in->y) : CVodeReInit(in->mem, t, in->y);
-        if (flag < 0) {
-            fc_Log(&in->def.logger, FC_LOG_WARNING, "solver re-initialisation at t = %.17g failed (%d)", t, flag);
-            in->initialised = false;
-            return FC_DISCARD;
-        }
-        in->initialised = true;
-    }
+    if ((restart || !in->initialised) && !reinit(in, t, y)) return FC_DISCARD;
     sunrealtype tret = t;
-    int flag;
-    if (erk) {
-        flag = ERKStepSetStopTime(in->mem, tEnd);
-        if (flag >= 0) flag = ERKStepEvolve(in->mem, tEnd, in->y, &tret, ARK_NORMAL);
-    } else {
-        flag = CVodeSetStopTime(in->mem, tEnd);
-        if (flag >= 0) flag = CVode(in->mem, tEnd, in->y, &tret, CV_NORMAL);
+    int flag = evolve(in, tEnd, false, &tret);
+    if (flag < 0 || !allFinite(yv, n)) {
+        /* the solver may have failed beyond tEnd, where the model leaves its
+         * validity (a capsize just after the point): again from t, stopping
+         * at tEnd */
+        if (!reinit(in, t, y)) return FC_DISCARD;
+        flag = evolve(in, tEnd, true, &tret);
     }
     if (flag < 0 || !allFinite(yv, n)) {
         fc_Log(&in->def.logger, FC_LOG_WARNING, "solver failed between t = %.17g and %.17g (flag %d, reached %.17g)",

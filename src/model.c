@@ -44,7 +44,7 @@ fc_ModelDef fc_DefaultModelDef(void)
     d.foils = FC_FOILS_NONE;
     d.hydrostatics = FC_HYDROSTATICS_NONLINEAR;
     d.solver = FC_SOLVER_CVODE_BDF;
-    d.maxStep = 0.01;
+    d.maxStep = 0.02;
     d.tolerance = 1e-6;
     d.propulsionMode = FC_PROPULSION_PRESCRIBED_SPEED;
     d.initialSpeed = 5.0;

@@ -23,15 +23,17 @@ static double now(void)
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
-static double timeEvaluations(const fc_Hull *h, const fc_Config *cfg, const fc_Waves *w, int n, fc_HydroWorkspace *ws,
-                              double *sink)
+/* amp 1: heave +-3 cm, roll +-1.1 deg, pitch +-0.6 deg (a yacht working in
+ * a seaway); amp 0.1: a tenth of that (a straight run in calm water) */
+static double timeEvaluations(const fc_Hull *h, const fc_Config *cfg, const fc_Waves *w, int n, double amp,
+                              fc_HydroWorkspace *ws, double *sink)
 {
     fc_HydroResult r;
     double t0 = now();
     for (int i = 0; i < n; i++) {
         double s = (double)i / (double)n * 6.283185307179586 * 7.0;
-        fc_Pose pose = {{0.5 * i * 0.01, 0.0, h->zEq + 0.03 * sin(s)},
-                        fc_RotationEB(0.02 * sin(1.3 * s), h->pitchEq + 0.01 * cos(0.7 * s), 0.3)};
+        fc_Pose pose = {{0.5 * i * 0.01, 0.0, h->zEq + amp * 0.03 * sin(s)},
+                        fc_RotationEB(amp * 0.02 * sin(1.3 * s), h->pitchEq + amp * 0.01 * cos(0.7 * s), 0.3)};
         fc_HydrostaticsNonlinear(h, &pose, w, cfg->env.waterDensity, cfg->env.gravity, 0.01 * i, true, ws, &r);
         *sink += r.hydrostatic.f[2] + r.froudeKrylov.f[0];
     }
@@ -68,10 +70,14 @@ int main(int argc, char **argv)
         fprintf(stderr, "fc_hydrobench: bad wave\n");
         return 1;
     }
-    printf("%8s %8s %12s %10s %12s %10s %9s %9s\n", "facets", "nodes", "calm us/ev", "ns/facet", "waves us/ev",
-           "ns/facet", "calm x", "waves x");
-    double prevCalm = 0.0, prevWaves = 0.0, sink = 0.0;
-    int prevFacets = 0;
+    printf("cost of one evaluation of the hull pressure integration (hydrostatic + Froude-Krylov)\n"
+           "small: heave +-3 mm, roll +-0.1 deg, pitch +-0.06 deg; large: ten times that;\n"
+           "waves: lambda = L, H = lambda / 25, quartering; growth = cost ratio to the previous mesh\n\n");
+    printf("%8s %8s %11s %9s %11s %9s %11s %9s %8s %8s %8s\n", "facets", "nodes", "calm small", "growth",
+           "calm large", "growth", "waves", "growth", "ns/facet", "ns/facet", "ns/facet");
+    printf("%8s %8s %11s %9s %11s %9s %11s %9s %8s %8s %8s\n", "", "", "[us]", "", "[us]", "", "[us]", "", "small",
+           "large", "waves");
+    double prev[3] = {0, 0, 0}, sink = 0.0;
     for (int a = first; a < argc; a++) {
         snprintf(cfg.meshFile, sizeof cfg.meshFile, "%s", argv[a]);
         fc_Hull *h = fc_HullCreate(&cfg, err, sizeof err);
@@ -85,18 +91,20 @@ int main(int argc, char **argv)
             fprintf(stderr, "fc_hydrobench: out of memory\n");
             return 1;
         }
-        timeEvaluations(h, &cfg, &calm, evals / 10 + 1, ws, &sink); /* warm-up */
-        double c = timeEvaluations(h, &cfg, &calm, evals, ws, &sink);
-        double w = timeEvaluations(h, &cfg, &waves, evals, ws, &sink);
+        timeEvaluations(h, &cfg, &calm, evals / 10 + 1, 1.0, ws, &sink); /* warm-up */
+        double cost[3] = {timeEvaluations(h, &cfg, &calm, evals, 0.1, ws, &sink),
+                          timeEvaluations(h, &cfg, &calm, evals, 1.0, ws, &sink),
+                          timeEvaluations(h, &cfg, &waves, evals, 1.0, ws, &sink)};
         int nt = h->mesh.ntri;
-        printf("%8d %8d %12.2f %10.2f %12.2f %10.2f", nt, h->nnode, 1e6 * c, 1e9 * c / nt, 1e6 * w, 1e9 * w / nt);
-        if (prevFacets > 0)
-            printf(" %9.2f %9.2f   (facets x %.2f)\n", c / prevCalm, w / prevWaves, (double)nt / prevFacets);
-        else
-            printf(" %9s %9s\n", "-", "-");
-        prevCalm = c;
-        prevWaves = w;
-        prevFacets = nt;
+        printf("%8d %8d", nt, h->nnode);
+        for (int k = 0; k < 3; k++) {
+            if (prev[k] > 0)
+                printf(" %11.2f %9.2f", 1e6 * cost[k], cost[k] / prev[k]);
+            else
+                printf(" %11.2f %9s", 1e6 * cost[k], "-");
+            prev[k] = cost[k];
+        }
+        printf(" %8.1f %8.1f %8.1f\n", 1e9 * cost[0] / nt, 1e9 * cost[1] / nt, 1e9 * cost[2] / nt);
         fc_HydroWorkspaceDestroy(ws);
         fc_HullDestroy(h);
     }
