@@ -4,6 +4,7 @@ add_library(foilcat_model STATIC
   config.c
   controllers.c
   damping.c
+  files.c
   frames.c
   gravity.c
   hull.c

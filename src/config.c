@@ -260,35 +260,6 @@ static bool walk(LoadCtx *ctx, xmlNode *parent, const char *prefix)
     return true;
 }
 
-#define FC_CONFIG_MAX_BYTES (16L * 1024 * 1024)
-
-static char *readFile(const char *path, size_t *size, char *err, size_t errSize)
-{
-    FILE *f = fopen(path, "rb");
-    if (!f) {
-        fc_SetError(err, errSize, "%s: cannot open the configuration: %s", path, strerror(errno));
-        return NULL;
-    }
-    char *buf = NULL;
-    long n = -1;
-    if (fseek(f, 0, SEEK_END) == 0) n = ftell(f);
-    if (n < 0 || n > FC_CONFIG_MAX_BYTES || fseek(f, 0, SEEK_SET) != 0) {
-        fc_SetError(err, errSize, "%s: cannot read the configuration (not a regular file, or over %ld bytes)", path,
-                    FC_CONFIG_MAX_BYTES);
-    } else if (!(buf = malloc((size_t)n + 1))) {
-        fc_SetError(err, errSize, "%s: out of memory", path);
-    } else if (fread(buf, 1, (size_t)n, f) != (size_t)n) {
-        fc_SetError(err, errSize, "%s: cannot read the configuration: %s", path, strerror(errno));
-        free(buf);
-        buf = NULL;
-    } else {
-        buf[n] = '\0';
-        *size = (size_t)n;
-    }
-    fclose(f);
-    return buf;
-}
-
 fc_Status fc_ConfigLoad(const char *path, fc_Config *out, char *err, size_t errSize)
 {
     if (!path || !path[0]) {
@@ -314,7 +285,7 @@ fc_Status fc_ConfigLoad(const char *path, fc_Config *out, char *err, size_t errS
      * missing file on stderr; parse errors stay in the context (NOERROR,
      * NOWARNING): the FMU must not write to the importer's stderr. */
     size_t size = 0;
-    text = readFile(path, &size, err, errSize);
+    text = fc_ReadFile(path, "configuration", &size, err, errSize);
     if (!text) goto done;
     doc = xmlCtxtReadMemory(parser, text, (int)size, path, NULL,
                             XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING);

@@ -173,6 +173,10 @@ long fc_IntegratorSteps(const fc_Integrator *in);
  * unforced model with linear hydrostatics [J] (for conservation tests). */
 double fc_ModelEnergy(const fc_Model *model);
 
+/* The whole file, NUL-terminated (malloc'ed; the caller frees it); NULL with
+ * a message naming the file and `what` it was read as. */
+char *fc_ReadFile(const char *path, const char *what, size_t *size, char *err, size_t errSize);
+
 /* ---------------------------------------------------------------- messages */
 
 void fc_Log(const fc_Logger *logger, fc_LogLevel level, const char *fmt, ...)

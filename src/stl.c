@@ -427,46 +427,6 @@ static fc_Status checkFinite(const char *name, const double *xyz, int nfacet, ch
 
 /* ------------------------------------------------------------ reading */
 
-static char *readWhole(const char *path, size_t *size, char *err, size_t errSize)
-{
-    FILE *f = fopen(path, "rb");
-    if (!f) {
-        fc_SetError(err, errSize, "%s: cannot open the mesh: %s", path, strerror(errno));
-        return NULL;
-    }
-    size_t cap = 1 << 16, n = 0;
-    char *buf = malloc(cap + 1);
-    while (buf) {
-        size_t got = fread(buf + n, 1, cap - n, f);
-        n += got;
-        if (n < cap) break;
-        if (cap > ((size_t)1 << 40)) {
-            free(buf);
-            buf = NULL;
-            break;
-        }
-        char *p = realloc(buf, 2 * cap + 1);
-        if (!p) {
-            free(buf);
-            buf = NULL;
-            break;
-        }
-        buf = p;
-        cap *= 2;
-    }
-    if (!buf) {
-        fc_SetError(err, errSize, "%s: out of memory reading the mesh", path);
-    } else if (ferror(f)) {
-        fc_SetError(err, errSize, "%s: cannot read the mesh: %s", path, strerror(errno));
-        free(buf);
-        buf = NULL;
-    } else {
-        buf[n] = '\0';
-        *size = n;
-    }
-    fclose(f);
-    return buf;
-}
 
 static uint32_t le32(const unsigned char *p)
 {
@@ -643,7 +603,7 @@ fc_Status fc_MeshLoadSTL(const char *path, fc_Mesh *mesh, char *err, size_t errS
         return FC_ERROR;
     }
     size_t size = 0;
-    char *buf = readWhole(path, &size, err, errSize);
+    char *buf = fc_ReadFile(path, "mesh", &size, err, errSize);
     if (!buf) return FC_ERROR;
     Soup soup = {NULL, 0, 0};
     fc_Status st = FC_ERROR;

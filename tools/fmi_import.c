@@ -28,9 +28,7 @@ _Static_assert(sizeof(void *) == sizeof(fmi2DoStepTYPE *),
 #define FCM_PRINTF(a, b)
 #endif
 
-static void fcm_seterr(char *err, size_t errlen, const char *fmt, ...) FCM_PRINTF(3, 4);
-
-static void fcm_seterr(char *err, size_t errlen, const char *fmt, ...)
+void fcm_seterr(char *err, size_t errlen, const char *fmt, ...)
 {
     if (err == NULL || errlen == 0) return;
     va_list ap;

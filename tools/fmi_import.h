@@ -125,6 +125,13 @@ int fcm_remove_tree(const char *path, char *err, size_t errlen);
  * malloc'ed path, or NULL with a reason. */
 char *fcm_make_temp_dir(const char *prefix, char *err, size_t errlen);
 
+/* vsnprintf into err (if err is not NULL): the tools' error messages. */
+void fcm_seterr(char *err, size_t errlen, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 3, 4)))
+#endif
+    ;
+
 #ifdef __cplusplus
 }
 #endif

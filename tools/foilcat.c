@@ -76,16 +76,6 @@ typedef struct {
     int (*run)(fcm_context *ctx, fcm_report *rep, char *err, size_t errlen);
 } fcm_scenario;
 
-static void fcm_seterr(char *err, size_t errlen, const char *fmt, ...) FCM_PRINTF(3, 4);
-
-static void fcm_seterr(char *err, size_t errlen, const char *fmt, ...)
-{
-    va_list ap;
-    va_start(ap, fmt);
-    (void)vsnprintf(err, errlen, fmt, ap);
-    va_end(ap);
-}
-
 static const char *fcm_extra_value(const fcm_options *o, const char *name)
 {
     for (size_t i = 0; i < o->n_extra; i++)

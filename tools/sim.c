@@ -9,22 +9,6 @@
 #include <string.h>
 #include <time.h>
 
-#if defined(__GNUC__)
-#define FCM_PRINTF(a, b) __attribute__((format(printf, a, b)))
-#else
-#define FCM_PRINTF(a, b)
-#endif
-
-static void fcm_seterr(char *err, size_t errlen, const char *fmt, ...) FCM_PRINTF(3, 4);
-
-static void fcm_seterr(char *err, size_t errlen, const char *fmt, ...)
-{
-    if (err == NULL || errlen == 0) return;
-    va_list ap;
-    va_start(ap, fmt);
-    (void)vsnprintf(err, errlen, fmt, ap);
-    va_end(ap);
-}
 
 /* ------------------------------------------------------------------------ */
 /* assignments */
