@@ -144,6 +144,74 @@
     </pitch>
   </controllers>
 
+  <!-- Hull hydrodynamics per demihull (H 19-22, model.md 3.4). The
+       derivatives are the Delft 372 catamaran's (data.md: Duman and Bal, CFD
+       static drift at Fr 0.45, Prime-2: X' = X / (1/2 rho U^2 L T),
+       N' = N / (1/2 rho U^2 L^2 T), v' = v / U, r' = r L / U; VERIFY) for the
+       whole catamaran, shared equally by the two demihulls. Scaling to the
+       yacht: the model's T/L is 0.15/3.00, the yacht's 0.22/13.45; slender-
+       body theory makes these Prime-2 values go as T/L, so src/hullforces.c
+       multiplies them by (0.22/13.45)/(0.15/3.00) = 0.327 and makes them
+       dimensional with L = 13.45 m, T = 0.22 m at each demihull's local speed.
+       Each demihull's force acts at its reference point with the local
+       velocity there and is weighted by its own S_w / S_w0 (H 22). -->
+  <hullForces>
+    <referenceX unit="m">6.54</referenceX>      <!-- estimate: centre of lateral area near G's x -->
+    <referenceZ unit="m">-0.11</referenceZ>     <!-- estimate: half the draft below the waterline -->
+    <spacing unit="m">7.683575</spacing>        <!-- tools/hullgen.c: 8.47 m less the waterline beam -->
+    <Xvv unit="1">-0.1775</Xvv>
+    <Yv unit="1">-0.5833</Yv>
+    <Yvvv unit="1">-8.1097</Yvvv>
+    <Nv unit="1">-0.2647</Nv>
+    <Nvvv unit="1">-2.8373</Nvvv>
+    <Yr unit="1">-0.0877</Yr>                  <!-- pure yaw [ext] -->
+    <Nr unit="1">-0.0143</Nr>                  <!-- pure yaw [ext] -->
+    <yawTerms>true</yawTerms>                  <!-- [ext] false gives (H 20-21) as printed -->
+    <modelLength unit="m">3.00</modelLength>   <!-- Delft 372 L_WL (data.md) -->
+    <modelDraft unit="m">0.15</modelDraft>     <!-- Delft 372 draft (data.md) -->
+    <!-- Surge: the calm-water resistance R_T(Fn) of the Delft 372 model (both
+         hulls, fresh water; van 't Veer 1998 tank data as tabulated by
+         NepTech, data.md) scaled to the yacht at equal Fn through
+         C_T = R_T / (1/2 rho S U^2) and S_w0 of the mesh; the table, not the
+         X_u u + 1/2 X_uu u^2 polynomial, which errs by -20 % .. +176 % over
+         the hump. Linear between points, C_T held beyond the ends. -->
+    <resistance>
+      <modelWettedSurface unit="m2">1.95</modelWettedSurface>
+      <modelWaterDensity unit="kg/m3">1000</modelWaterDensity>
+      <point fn="0.18" unit="N">3.31</point>
+      <point fn="0.24" unit="N">6.60</point>
+      <point fn="0.30" unit="N">12.77</point>
+      <point fn="0.35" unit="N">16.14</point>
+      <point fn="0.40" unit="N">26.23</point>
+      <point fn="0.45" unit="N">41.75</point>
+      <point fn="0.50" unit="N">52.79</point>
+      <point fn="0.55" unit="N">59.08</point>
+      <point fn="0.60" unit="N">63.50</point>
+      <point fn="0.65" unit="N">66.00</point>
+      <point fn="0.70" unit="N">70.60</point>
+      <point fn="0.75" unit="N">74.71</point>
+    </resistance>
+  </hullForces>
+
+  <!-- Twin rudders, one under each hull (data.md estimates: x = 0.3 m, span
+       1.2 m below the hull, chord 0.22 m, NACA 0012), as strips of the lifting
+       surface model (model.md 3.5). This is the port rudder; the starboard
+       one mirrors it. -->
+  <rudder>
+    <x unit="m">0.3</x>
+    <y unit="m">3.8417875</y>                  <!-- half the demihull spacing -->
+    <rootZ unit="m">-0.066</rootZ>             <!-- hullgen: the transom's depth, 0.3 T -->
+    <span unit="m">1.2</span>
+    <chord unit="m">0.22</chord>
+    <strips unit="1">8</strips>
+    <section>
+      <liftSlope unit="1/deg">0.108</liftSlope> <!-- NACA 0012 measured (data.md) -->
+      <stallAngle unit="deg">15</stallAngle>    <!-- NACA 0012 at Re 1e6 (Sheldahl and Klimas) -->
+      <cd0 unit="1">0.0065</cd0>                 <!-- NACA 0012 at 0 deg, Re 1e6 -->
+      <oswald unit="1">0.9</oswald>              <!-- estimate: a tapered-free rectangular blade -->
+    </section>
+  </rudder>
+
   <propulsion>
     <!-- estimate: prescribed-speed mode returns u to its set point with this
          time constant after a disturbance (1 s, a stiff but smooth hold) -->

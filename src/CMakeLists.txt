@@ -8,8 +8,10 @@ add_library(foilcat_model STATIC
   frames.c
   gravity.c
   hull.c
+  hullforces.c
   hydrostatics.c
   integrator.c
+  liftingsurface.c
   log.c
   mass.c
   model.c

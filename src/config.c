@@ -16,7 +16,7 @@
 
 #define DEG (3.14159265358979323846 / 180.0)
 
-typedef enum { LEAF_NUMBER, LEAF_BOOLEAN, LEAF_PATH } LeafKind;
+typedef enum { LEAF_NUMBER, LEAF_BOOLEAN, LEAF_PATH, LEAF_TABLE } LeafKind;
 
 typedef struct {
     const char *path;  /* below the root <yacht>, '/'-separated */
@@ -29,6 +29,8 @@ typedef struct {
 #define NUM(path, unit, lo, hi, member) {path, LEAF_NUMBER, unit, lo, hi, offsetof(fc_Config, member)}
 #define BOOL(path, member) {path, LEAF_BOOLEAN, NULL, 0, 0, offsetof(fc_Config, member)}
 #define PATH(path, member) {path, LEAF_PATH, NULL, 0, 0, offsetof(fc_Config, member)}
+/* a repeated <point fn="..." unit="...">value</point>: the resistance table */
+#define TABLE(path, unit, lo, hi) {path, LEAF_TABLE, unit, lo, hi, 0}
 #define COMPONENT(name, id)                                                                    \
     NUM(name "/mass", "kg", 0.0, 1e6, component[id].mass),                                   \
     NUM(name "/x", "m", -100.0, 100.0, component[id].cg[0]),                                 \
@@ -81,6 +83,32 @@ static const Leaf SCHEMA[] = {
     GAINS("rideHeight", "rad/m", rideHeight),
     GAINS("pitch", "rad/rad", pitch),
     NUM("propulsion/speedTimeConstant", "s", 1e-3, 1000.0, speedTimeConstant),
+    NUM("hullForces/referenceX", "m", -100.0, 100.0, hullForces.refX),
+    NUM("hullForces/referenceZ", "m", -10.0, 10.0, hullForces.refZ),
+    NUM("hullForces/spacing", "m", 0.0, 100.0, hullForces.spacing),
+    NUM("hullForces/Xvv", "1", -100.0, 100.0, hullForces.Xvv),
+    NUM("hullForces/Yv", "1", -100.0, 100.0, hullForces.Yv),
+    NUM("hullForces/Yvvv", "1", -1000.0, 1000.0, hullForces.Yvvv),
+    NUM("hullForces/Nv", "1", -100.0, 100.0, hullForces.Nv),
+    NUM("hullForces/Nvvv", "1", -1000.0, 1000.0, hullForces.Nvvv),
+    NUM("hullForces/Yr", "1", -100.0, 100.0, hullForces.Yr),
+    NUM("hullForces/Nr", "1", -100.0, 100.0, hullForces.Nr),
+    BOOL("hullForces/yawTerms", hullForces.yawTerms),
+    NUM("hullForces/modelLength", "m", 0.1, 1000.0, hullForces.modelLength),
+    NUM("hullForces/modelDraft", "m", 0.001, 100.0, hullForces.modelDraft),
+    NUM("hullForces/resistance/modelWettedSurface", "m2", 1e-3, 1e5, hullForces.modelWettedSurface),
+    NUM("hullForces/resistance/modelWaterDensity", "kg/m3", 900.0, 1100.0, hullForces.modelWaterDensity),
+    TABLE("hullForces/resistance/point", "N", 0.0, 1e9),
+    NUM("rudder/x", "m", -100.0, 100.0, rudder.x),
+    NUM("rudder/y", "m", 0.0, 100.0, rudder.y),
+    NUM("rudder/rootZ", "m", -10.0, 10.0, rudder.rootZ),
+    NUM("rudder/span", "m", 0.01, 10.0, rudder.span),
+    NUM("rudder/chord", "m", 0.01, 10.0, rudder.chord),
+    NUM("rudder/strips", "1", 1.0, 200.0, rudder.stripsValue),
+    NUM("rudder/section/liftSlope", "1/rad", 0.1, 10.0, rudder.section.liftSlope),
+    NUM("rudder/section/stallAngle", "rad", 0.01, 1.0, rudder.section.stallAngle),
+    NUM("rudder/section/cd0", "1", 0.0, 1.0, rudder.section.cd0),
+    NUM("rudder/section/oswald", "1", 0.1, 1.0, rudder.section.oswald),
 };
 #define NLEAF (sizeof SCHEMA / sizeof SCHEMA[0])
 
@@ -92,6 +120,7 @@ typedef struct {
 
 static const UnitAlias ALIASES[] = {
     {"rad", "deg", DEG},
+    {"1/rad", "1/deg", 1.0 / DEG},
     {"rad/s", "deg/s", DEG},
     {"rad/rad", "deg/deg", 1.0},
     {"kg.m2", "t.m2", 1000.0},
@@ -104,6 +133,7 @@ typedef struct {
     size_t errSize;
     bool seen[NLEAF];
     fc_Config *cfg;
+    double *numberOut; /* where a number goes instead of its member (table rows) */
 } LoadCtx;
 
 static const Leaf *findLeaf(const char *path, size_t *index)
@@ -213,11 +243,47 @@ static bool parseLeaf(LoadCtx *ctx, xmlNode *node, const Leaf *leaf)
                     leaf->path, v, leaf->unit, leaf->min, leaf->max, leaf->unit);
         goto done;
     }
-    *(double *)((char *)ctx->cfg + leaf->offset) = v;
+    *(ctx->numberOut ? ctx->numberOut : (double *)((char *)ctx->cfg + leaf->offset)) = v;
     ok = true;
 done:
     xmlFree(unit);
     xmlFree(text);
+    return ok;
+}
+
+/* <point fn="0.30" unit="N">12.77</point>: one row of the resistance table,
+ * Froude numbers strictly increasing. */
+static bool parseTablePoint(LoadCtx *ctx, xmlNode *node, const Leaf *leaf)
+{
+    long line = xmlGetLineNo(node);
+    fc_HullForcesConfig *hf = &ctx->cfg->hullForces;
+    xmlChar *fnText = xmlGetProp(node, (const xmlChar *)"fn");
+    bool ok = false;
+    char *end = NULL;
+    double fn = fnText ? strtod((const char *)fnText, &end) : NAN;
+    if (!fnText || !end || *end != '\0' || !isfinite(fn) || fn <= 0.0) {
+        fc_SetError(ctx->err, ctx->errSize, "%s:%ld: element <%s> needs a positive Froude number in fn=\"...\"",
+                    ctx->file, line, leaf->path);
+    } else if (hf->nResistance >= FC_MAX_TABLE) {
+        fc_SetError(ctx->err, ctx->errSize, "%s:%ld: element <%s>: more than %d points", ctx->file, line, leaf->path,
+                    FC_MAX_TABLE);
+    } else if (hf->nResistance > 0 && !(fn > hf->resistanceFn[hf->nResistance - 1])) {
+        fc_SetError(ctx->err, ctx->errSize, "%s:%ld: element <%s>: fn %g does not increase", ctx->file, line,
+                    leaf->path, fn);
+    } else {
+        Leaf value = *leaf;
+        value.kind = LEAF_NUMBER;
+        double rt = 0.0;
+        ctx->numberOut = &rt;
+        ok = parseLeaf(ctx, node, &value);
+        ctx->numberOut = NULL;
+        if (ok) {
+            hf->resistanceFn[hf->nResistance] = fn;
+            hf->resistanceCT[hf->nResistance] = rt; /* R_T [N] until converted */
+            hf->nResistance++;
+        }
+    }
+    xmlFree(fnText);
     return ok;
 }
 
@@ -241,7 +307,10 @@ static bool walk(LoadCtx *ctx, xmlNode *parent, const char *prefix)
         }
         size_t index = 0;
         const Leaf *leaf = findLeaf(path, &index);
-        if (leaf && !hasElementChildren(node)) {
+        if (leaf && leaf->kind == LEAF_TABLE && !hasElementChildren(node)) {
+            ctx->seen[index] = true;
+            if (!parseTablePoint(ctx, node, leaf)) return false;
+        } else if (leaf && !hasElementChildren(node)) {
             if (ctx->seen[index]) {
                 fc_SetError(ctx->err, ctx->errSize, "%s:%ld: element <%s> appears twice", ctx->file,
                             (long)xmlGetLineNo(node), path);
@@ -315,6 +384,23 @@ fc_Status fc_ConfigLoad(const char *path, fc_Config *out, char *err, size_t errS
             goto done;
         }
     snprintf(cfg->source, sizeof cfg->source, "%s", path);
+    {
+        /* R_T of the model [N] -> C_T = R_T / (1/2 rho S U^2), U = Fn sqrt(g L) */
+        fc_HullForcesConfig *hf = &cfg->hullForces;
+        if (hf->nResistance < 2) {
+            fc_SetError(err, errSize, "%s: <hullForces/resistance> needs at least two points", path);
+            goto done;
+        }
+        for (int i = 0; i < hf->nResistance; i++) {
+            double U = hf->resistanceFn[i] * sqrt(cfg->env.gravity * hf->modelLength);
+            hf->resistanceCT[i] /= 0.5 * hf->modelWaterDensity * hf->modelWettedSurface * U * U;
+        }
+        cfg->rudder.strips = (int)cfg->rudder.stripsValue;
+        if ((double)cfg->rudder.strips != cfg->rudder.stripsValue) {
+            fc_SetError(err, errSize, "%s: <rudder/strips> must be a whole number", path);
+            goto done;
+        }
+    }
     if (fc_ConfigValidate(cfg, err, errSize) != FC_OK) goto done;
     *out = *cfg;
     status = FC_OK;

@@ -117,6 +117,15 @@ double fc_HydrostaticsLinearEnergy(const fc_LinearHydrostatics *c, double zEq, c
  * (w, p, q); weight = S_w / S_w0 when weighting is on, else 1. */
 fc_Wrench fc_DampingWrench(const double b1[3], const double b2[3], double weight, const fc_Kinematics *k);
 
+/* Hull hydrodynamics of both demihulls (H 19-22, hullforces.c): g is G in
+ * the yacht frame, wettedRest the demihulls' S_w0 (0 starboard, 1 port) and
+ * wettedRatio their S_w / S_w0. */
+fc_Wrench fc_HullForces(const fc_Config *cfg, const double g[3], const double wettedRest[2],
+                        const double wettedRatio[2], const fc_Kinematics *k);
+
+/* The resistance table's C_T at a Froude number (for tests and reports). */
+double fc_HullResistanceCoefficient(const fc_HullForcesConfig *hf, double fn);
+
 /* Prescribed surge speed (model.md 3.7): the thrust along x_B [N] that holds
  * u at uTarget, relaxing to it with timeConstant [s]; xOthers is the surge
  * force of every other wrench. */

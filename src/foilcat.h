@@ -133,6 +133,46 @@ typedef struct {
 
 #define FC_PATH_MAX 4096
 
+/* Hull hydrodynamics per demihull (H 19-22, model.md 3.4): non-dimensional
+ * Prime-2 derivatives of the whole catamaran (Delft 372, data.md), scaled to
+ * the yacht's slenderness (hullforces.c), made dimensional with the yacht's
+ * L and T at the demihull's local speed and shared equally by the two
+ * demihulls. Surge resistance from the Delft 372 tank table R_T(Fn), scaled
+ * at equal Fn through C_T = R_T / (1/2 rho S U^2). */
+#define FC_MAX_TABLE 32
+
+typedef struct {
+    double refX, refZ;     /* demihull reference point, yacht frame [m] */
+    double spacing;        /* demihull centreline spacing [m] */
+    double Xvv, Yv, Yvvv, Nv, Nvvv; /* Prime-2, whole catamaran [-] */
+    double Yr, Nr;         /* pure-yaw Prime-2 [-] ([ext]) */
+    bool yawTerms;         /* [ext] include Y_r r, N_r r */
+    int nResistance;
+    double resistanceFn[FC_MAX_TABLE];   /* Froude numbers [-] */
+    double resistanceCT[FC_MAX_TABLE];   /* C_T = R_T / (1/2 rho S U^2) [-] */
+    double modelLength;    /* waterline length of the Delft 372 model [m] */
+    double modelDraft;     /* its draft [m] */
+    double modelWettedSurface; /* [m^2] */
+    double modelWaterDensity;  /* [kg/m^3] */
+} fc_HullForcesConfig;
+
+/* A lifting section (model.md 3.5, data.md "Lifting surfaces"). */
+typedef struct {
+    double liftSlope;   /* 2-D dC_L/dalpha [1/rad] */
+    double stallAngle;  /* [rad] */
+    double cd0;         /* zero-lift drag coefficient [-] */
+    double oswald;      /* span efficiency e of C_D = C_D0 + C_L^2 / (pi e AR) [-] */
+} fc_Section;
+
+/* One rudder blade (the port one; the starboard one mirrors it). */
+typedef struct {
+    double x, y, rootZ;  /* quarter chord at the root, yacht frame [m] */
+    double span, chord;  /* [m] */
+    int strips;
+    double stripsValue;  /* as read from the configuration */
+    fc_Section section;
+} fc_RudderConfig;
+
 typedef struct {
     char source[FC_PATH_MAX];   /* file the configuration came from, for messages */
     char meshFile[FC_PATH_MAX]; /* hull mesh (STL), resolved against the configuration's folder */
@@ -148,6 +188,8 @@ typedef struct {
     fc_Damping damping;
     fc_Actuator actuator[FC_ACT_COUNT];
     fc_PDGains heading, rideHeight, pitch; /* (H 30), (H 31), (H 32) */
+    fc_HullForcesConfig hullForces;
+    fc_RudderConfig rudder;
     double speedTimeConstant; /* prescribed-speed propulsion [s] */
 } fc_Config;
 

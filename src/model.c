@@ -5,6 +5,7 @@
 
 #include "fc_internal.h"
 #include "hull.h"
+#include "liftingsurface.h"
 #include "waves.h"
 
 
@@ -19,6 +20,8 @@ struct fc_Model {
     fc_HydroWorkspace *ws;  /* this model's scratch for the mesh integration */
     fc_Waves waves;
     double wettedRest;      /* S_w0 [m^2] */
+    double wettedRestHull[2]; /* S_w0 of the starboard and port demihulls [m^2] */
+    fc_Surface rudder[2];   /* starboard, port */
     fc_ModelDef def;
     fc_Inputs in;
     fc_ControllerSwitches sw;
@@ -106,6 +109,7 @@ static int evaluate(const fc_Model *m, double t, const double *y, double *ydot, 
     const double weight = m->mp.mass * m->cfg.env.gravity;
     w[FC_WRENCH_GRAVITY] = fc_Gravity(m->mp.mass, &m->cfg.env, &k);
     const bool nonlinear = m->def.hydrostatics == FC_HYDROSTATICS_NONLINEAR;
+    double hrShell[2] = {0.0, 0.0};
     if (m->hull && (nonlinear || m->waves.active)) {
         /* the wetted surface under the instantaneous (wave) surface */
         fc_Pose pose = {{eta[0], eta[1], eta[2]}, k.R};
@@ -115,6 +119,8 @@ static int evaluate(const fc_Model *m, double t, const double *y, double *ydot, 
         if (nonlinear) {
             w[FC_WRENCH_HYDROSTATIC] = hr.hydrostatic;
             ev->wettedSurface = hr.wetted;
+            hrShell[0] = hr.wettedShell[0];
+            hrShell[1] = hr.wettedShell[1];
         }
         w[FC_WRENCH_FROUDEKRYLOV] = hr.froudeKrylov;
     }
@@ -123,9 +129,21 @@ static int evaluate(const fc_Model *m, double t, const double *y, double *ydot, 
         ev->wettedSurface = m->wettedRest; /* linear mode: S_w = S_w0 */
     }
     double swRatio = ev->wettedSurface / m->wettedRest;
+    double hullRatio[2] = {1.0, 1.0};
+    if (nonlinear && m->hull) {
+        if (m->hull->mesh.nshell == 2)
+            for (int j = 0; j < 2; j++) hullRatio[j] = hrShell[j] / m->wettedRestHull[j];
+        else
+            hullRatio[0] = hullRatio[1] = swRatio;
+    }
+    w[FC_WRENCH_HULL] = fc_HullForces(&m->cfg, m->mp.cg, m->wettedRestHull, hullRatio, &k);
+    for (int j = 0; j < 2; j++) {
+        fc_Wrench r = fc_SurfaceWrench(&m->rudder[j], act[FC_ACT_RUDDER], &k, &m->waves, &m->cfg.env, NULL);
+        fc_WrenchAdd(&w[FC_WRENCH_RUDDERS], &r);
+    }
     w[FC_WRENCH_DAMPING] = fc_DampingWrench(m->b1, m->cfg.damping.quadratic,
                                       m->cfg.damping.wettedWeighting ? swRatio : 1.0, &k);
-    /* hull, rudders, foils and sail come with later releases */
+    /* foils and sail come with later releases */
 
     fc_Wrench *total = &w[FC_WRENCH_TOTAL];
     for (int i = 0; i < FC_WRENCH_TOTAL; i++) fc_WrenchAdd(total, &w[i]);
@@ -260,6 +278,12 @@ fc_Model *fc_ModelCreate(const fc_Config *cfg, const fc_Hull *hull, const fc_Mod
     } else {
         m->wettedRest = cfg->wettedSurfaceRest;
     }
+    if (hull && hull->mesh.nshell == 2) {
+        m->wettedRestHull[0] = hull->wettedRestShell[0];
+        m->wettedRestHull[1] = hull->wettedRestShell[1];
+    } else {
+        m->wettedRestHull[0] = m->wettedRestHull[1] = 0.5 * m->wettedRest;
+    }
     m->def = *def;
     m->in = *in;
     m->sw.rudderAutopilot = def->rudderAutopilot;
@@ -271,6 +295,16 @@ fc_Model *fc_ModelCreate(const fc_Config *cfg, const fc_Hull *hull, const fc_Mod
         fc_SetError(err, errSize, "%s: the mass matrix is not positive definite", cfg->source);
         fc_ModelDestroy(m);
         return NULL;
+    }
+    /* twin rudders: vertical blades below the hulls, span and turning axis
+     * pointing down, so that delta > 0 (trailing edge to port) gives a
+     * side force to starboard at the stern (model.md 1) */
+    for (int j = 0; j < 2; j++) {
+        const fc_RudderConfig *rc = &cfg->rudder;
+        fc_Surface *r = &m->rudder[j];
+        *r = (fc_Surface){{rc->x - m->mp.cg[0], (j ? rc->y : -rc->y) - m->mp.cg[1], rc->rootZ - m->mp.cg[2]},
+                          {0.0, 0.0, -1.0}, {0.0, 0.0, -1.0}, {1.0, 0.0, 0.0}, rc->span, rc->chord, rc->strips,
+                          rc->section};
     }
     /* G's elevation at static equilibrium: from the mesh, or (no mesh) its
      * height above the configured waterline */

@@ -1,0 +1,135 @@
+/* Maneuvering physics of the bare hull with twin rudders (model.md 3.4-3.6):
+ * sign conventions (positive rudder turns the bow to port, drift makes a
+ * hull side force that opposes it, the rudders' lift is to starboard for a
+ * positive angle), port and starboard turns mirror each other, the
+ * resistance table is the tank data scaled at equal Fn, holding the speed
+ * takes the thrust that balances the drag, and a flying hull stops
+ * contributing (H 22). */
+#include "check.h"
+#include "fc_internal.h"
+
+#define PI 3.14159265358979323846
+#define DEG (PI / 180.0)
+
+static fc_Config cfg;
+static fc_Hull *hull;
+
+static fc_Model *model(double speed, int mode)
+{
+    fc_ModelDef d = fc_DefaultModelDef();
+    d.propulsionMode = mode;
+    d.initialSpeed = speed;
+    fc_Inputs in = fc_DefaultInputs();
+    in.speedTarget = speed;
+    char err[1024];
+    fc_Model *m = fc_ModelCreate(&cfg, hull, &d, &in, 0.0, err, sizeof err);
+    if (!m) {
+        fprintf(stderr, "%s\n", err);
+        exit(2);
+    }
+    return m;
+}
+
+/* turn with rudder delta from t = 10 s for `turn` seconds; returns the
+ * outputs at the end */
+static fc_Outputs turn(double delta, double speed, double turnTime)
+{
+    fc_Model *m = model(speed, FC_PROPULSION_CONSTANT_THRUST);
+    fc_Inputs in = fc_DefaultInputs();
+    in.speedTarget = speed;
+    fc_Outputs o;
+    for (int i = 1; i <= (int)((10.0 + turnTime) / 0.05 + 0.5); i++) {
+        if (i == 201) {
+            in.rudderCommand = delta;
+            fc_ModelSetInputs(m, &in);
+        }
+        if (fc_ModelAdvance(m, i * 0.05) != FC_OK) {
+            fprintf(stderr, "advance failed\n");
+            exit(2);
+        }
+    }
+    fc_ModelOutputs(m, &o);
+    fc_ModelDestroy(m);
+    return o;
+}
+
+int main(void)
+{
+    fc_TestCounts c = {0};
+    char err[1024];
+    if (fc_ConfigLoad(FC_TEST_CONFIG, &cfg, err, sizeof err) != FC_OK || !(hull = fc_HullCreate(&cfg, err, sizeof err))) {
+        fprintf(stderr, "%s\n", err);
+        return 2;
+    }
+
+    /* the resistance table: C_T = R_T / (1/2 rho S U^2) of the Delft 372 model */
+    double U30 = 0.30 * sqrt(9.81 * 3.0);
+    CHECK_NEAR(&c, fc_HullResistanceCoefficient(&cfg.hullForces, 0.30), 12.77 / (0.5 * 1000 * 1.95 * U30 * U30), 1e-12,
+               "C_T at Fn 0.30 from 12.77 N");
+    double Ua = 0.325 * sqrt(9.81 * 3.0), cta = 12.77 / (0.5 * 1000 * 1.95 * U30 * U30),
+           ctb = 16.14 / (0.5 * 1000 * 1.95 * pow(0.35 * sqrt(9.81 * 3.0), 2));
+    (void)Ua;
+    CHECK_NEAR(&c, fc_HullResistanceCoefficient(&cfg.hullForces, 0.325), 0.5 * (cta + ctb), 1e-12,
+               "linear between points");
+
+    /* holding 5 m/s: the thrust balances hull resistance and rudder drag */
+    fc_Model *m = model(5.0, FC_PROPULSION_PRESCRIBED_SPEED);
+    fc_ModelAdvance(m, 10.0);
+    fc_Outputs o;
+    fc_ModelOutputs(m, &o);
+    double drag = -(o.wrench[FC_WRENCH_HULL].f[0] + o.wrench[FC_WRENCH_RUDDERS].f[0]);
+    printf("5 m/s: thrust %.2f N, hull %.2f N, rudders %.2f N\n", o.thrust, -o.wrench[FC_WRENCH_HULL].f[0],
+           -o.wrench[FC_WRENCH_RUDDERS].f[0]);
+    CHECK_TRUE(&c, o.thrust > 100.0, "sailing takes thrust (%g N)", o.thrust);
+    CHECK_NEAR(&c, o.thrust / drag, 1.0, 1e-3, "thrust = resistance at steady speed");
+    CHECK_NEAR(&c, o.nu[0], 5.0, 1e-6, "speed held");
+    /* to the single-precision rounding of the mesh: 1e-2 N of 1.8 kN of drag */
+    CHECK_NEAR(&c, o.wrench[FC_WRENCH_HULL].f[1], 0.0, 1e-2, "no side force sailing straight");
+
+    /* drift to port (v > 0): the hull's side force points to starboard */
+    fc_ModelState st;
+    fc_ModelGetState(m, &st);
+    st.y[7] = 0.5;
+    fc_ModelSetState(m, &st);
+    fc_ModelOutputs(m, &o);
+    printf("drift 5.7 deg to port: hull Y %.1f N, N %.1f N.m\n", o.wrench[FC_WRENCH_HULL].f[1],
+           o.wrench[FC_WRENCH_HULL].f[5]);
+    CHECK_TRUE(&c, o.wrench[FC_WRENCH_HULL].f[1] < 0.0, "drift makes a side force that opposes it");
+    /* positive rudder: lift to starboard at the stern, yaw moment to port */
+    st.y[7] = 0.0;
+    st.y[12 + FC_ACT_RUDDER] = 5 * DEG;
+    fc_ModelSetState(m, &st);
+    fc_ModelOutputs(m, &o);
+    printf("rudder +5 deg: rudders Y %.1f N, N %.1f N.m\n", o.wrench[FC_WRENCH_RUDDERS].f[1],
+           o.wrench[FC_WRENCH_RUDDERS].f[5]);
+    CHECK_TRUE(&c, o.wrench[FC_WRENCH_RUDDERS].f[1] < 0.0, "positive rudder: side force to starboard");
+    CHECK_TRUE(&c, o.wrench[FC_WRENCH_RUDDERS].f[5] > 0.0, "positive rudder: yaw moment N > 0");
+    fc_ModelDestroy(m);
+
+    /* positive rudder turns the bow to port: r > 0; mirrored for negative */
+    fc_Outputs port = turn(35 * DEG, 3.44, 30.0), stbd = turn(-35 * DEG, 3.44, 30.0);
+    printf("turns at 3.44 m/s, 30 s: port y %.4f, r %.5f, roll %.5f; starboard y %.4f, r %.5f, roll %.5f\n",
+           port.eta[1], port.nu[5], port.eta[3], stbd.eta[1], stbd.nu[5], stbd.eta[3]);
+    CHECK_TRUE(&c, port.nu[5] > 0.0, "positive rudder gives a positive yaw rate");
+    const int mirrored[] = {1, 3, 5}, same[] = {0, 2, 4};
+    for (int i = 0; i < 3; i++) {
+        double a = port.eta[mirrored[i]], b = -stbd.eta[mirrored[i]];
+        CHECK_NEAR(&c, a, b, 0.01 * fabs(a) + 1e-6, "mirror: y, roll, yaw change sign");
+        CHECK_NEAR(&c, port.eta[same[i]], stbd.eta[same[i]], 0.01 * fabs(port.eta[same[i]]) + 1e-6,
+                   "mirror: x, heave, pitch equal");
+    }
+    CHECK_NEAR(&c, port.nu[5], -stbd.nu[5], 0.01 * fabs(port.nu[5]), "mirror: yaw rate");
+    CHECK_NEAR(&c, port.speed, stbd.speed, 0.01 * port.speed, "mirror: speed");
+
+    /* a flying hull stops contributing (H 22) */
+    double eta[6] = {0, 0, 2, 0, 0, 0}, nu[6] = {5, 0.3, 0, 0, 0, 0.1};
+    fc_Kinematics k = {eta, nu, fc_RotationEB(0, 0, 0), 0};
+    fc_MassProperties mp = fc_MassCompose(cfg.component, FC_COMPONENT_COUNT);
+    const double rest[2] = {10, 10}, both[2] = {1, 1}, portOnly[2] = {0, 1}, none[2] = {0, 0};
+    fc_Wrench wb = fc_HullForces(&cfg, mp.cg, rest, both, &k), wp = fc_HullForces(&cfg, mp.cg, rest, portOnly, &k),
+              wn = fc_HullForces(&cfg, mp.cg, rest, none, &k);
+    CHECK_TRUE(&c, fabs(wp.f[1]) < fabs(wb.f[1]) && fabs(wp.f[1]) > 0, "one hull flying: less side force");
+    for (int i = 0; i < 6; i++) CHECK_NEAR(&c, wn.f[i], 0.0, 0.0, "both hulls flying: no hull force");
+    fc_HullDestroy(hull);
+    return fc_TestFinish(&c);
+}
