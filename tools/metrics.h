@@ -80,6 +80,124 @@ typedef struct {
  * Returns 0, or -1 if out of memory or n < 3. */
 int fcm_decay_analyse(const double *t, const double *y, size_t n, fcm_decay_result *r);
 
+/* ------------------------------------------------------------------------ */
+/* maneuvers (docs/maneuvers.md) */
+
+/* Integral of y over [ta, tb] (clipped to the record) by the trapezoidal
+ * rule on the samples, y linearly interpolated at the ends. 0 if tb <= ta
+ * after clipping, NaN if n == 0. */
+double fcm_integral_between(const double *t, const double *y, size_t n, double ta, double tb);
+
+/* One step of phase unwrapping: the unwrapped angle following
+ * `prev_unwrapped` (whose raw value was `prev_raw`) when the raw angle is
+ * `raw` (rad): prev_unwrapped + (raw - prev_raw) brought into [-pi, pi). */
+double fcm_unwrap_next(double prev_unwrapped, double prev_raw, double raw);
+
+/* Relative heading in degrees: psi_r[i] = (unwrap(psi)[i] - unwrap(psi)[i0])
+ * / (pi/180), unwrapping from sample 0 with fcm_unwrap_next. psi in rad.
+ * Does nothing if i0 >= n. */
+void fcm_relative_heading_deg(const double *psi, size_t n, size_t i0, double *psi_r);
+
+/* (unwrapped - unwrapped0) in degrees, the very expression
+ * fcm_relative_heading_deg uses: a master that follows psi_r sample by
+ * sample (fcm_unwrap_next, then this) gets the same bits as the analysis. */
+double fcm_relative_deg(double unwrapped, double unwrapped0);
+
+/* Along-course a and cross-course c coordinates (c positive to port) of
+ * (x, y) relative to (x0, y0) and the course psi0 (rad):
+ * a = dx cos psi0 + dy sin psi0, c = -dx sin psi0 + dy cos psi0. */
+void fcm_track_coords(const double *x, const double *y, size_t n, double x0, double y0,
+                      double psi0, double *a, double *c);
+
+/* The time at which y first reaches `level` at or after sample `from`,
+ * coming from below if sense > 0 (the first sample i with y[i] >= level) or
+ * from above if sense < 0 (y[i] <= level); linear interpolation between
+ * samples i-1 and i. If y[from] itself has reached the level, t[from].
+ * Writes i to *index if index is not NULL. NaN (and *index = n) if never. */
+double fcm_first_reach(const double *t, const double *y, size_t n, size_t from, double level,
+                       int sense, size_t *index);
+
+/* Algebraic (Kasa) least-squares circle through (x[i], y[i]): minimises
+ * sum (x^2 + y^2 + D x + E y + F)^2, a linear problem in (D, E, F) solved
+ * from its 3x3 normal equations. Conditioning: the points are first moved
+ * to their centroid and scaled by their RMS distance from it, so the normal
+ * matrix of an arc of 90 deg or more has entries of order one and a
+ * condition number below about 1e2 (a full circle: diag(1/2, 1/2, 1) up to
+ * the centroid shift, condition 2-4); its reciprocal condition number
+ * (1-norm estimate from the explicit inverse) is returned in *rcond if not
+ * NULL. Collinear points or fewer than 3 make it singular (rcond below
+ * 1e-12): returns -1 and NaN results. A short arc of angle theta << 1 is
+ * nearly collinear: its spread across the chord is about theta^2 / 8 of the
+ * spread along it, so the condition number grows like theta^-2 and the
+ * radius becomes sensitive to noise; callers should fit only arcs they
+ * trust (the turning circle fits 90 deg or more). Returns 0 with the
+ * centre (xc, yc) and radius r, else -1. */
+int fcm_circle_fit(const double *x, const double *y, size_t n, double *xc, double *yc,
+                   double *r, double *rcond);
+
+#define FCM_LENGTH_L 13.45 /* m, L of docs/maneuvers.md (LOA, data.md) */
+
+typedef struct {
+    double execute_time;       /* t at the execute sample */
+    double speed0;             /* U0: speed at the execute */
+    double advance, advance_L; /* a at |psi_r| = 90 deg */
+    double transfer;           /* |c| at |psi_r| = 90 deg */
+    double tactical_diameter, tactical_diameter_L; /* |c| at |psi_r| = 180 deg */
+    double steady_diameter;    /* 2 r of the Kasa fit over the steady window */
+    double steady_t0, steady_t1; /* the steady window (times), NaN if none */
+    double speed_loss;         /* 1 - U_s / U0 */
+    double roll_mean, roll_amplitude;   /* deg */
+    double heave_mean, heave_amplitude; /* m */
+    double pitch_mean, pitch_amplitude; /* deg */
+    double initial_turning_time;        /* s from the execute to |psi_r| = 10 deg */
+    double initial_turning_distance, initial_turning_distance_L; /* m, integral of speed */
+    double max_heading_change;          /* max |psi_r| over the record, deg */
+} fcm_turning_result;
+
+/* Turning-circle metrics of docs/maneuvers.md from the sampled record:
+ * time t (s), position x, y (m), heading psi (rad, wrapped or not), speed
+ * (m/s), roll and pitch (rad, reported in deg), heave z (m); i_exec the
+ * execute sample. Lengths in m, angles in deg, times from the execute.
+ * Everything that cannot be determined (the boat does not turn far enough)
+ * is NaN. Returns 0, or -1 if out of memory or i_exec >= n. */
+int fcm_turning_analyse(const double *t, const double *x, const double *y, const double *psi,
+                        const double *speed, const double *roll, const double *pitch,
+                        const double *z, size_t n, size_t i_exec, fcm_turning_result *r);
+
+#define FCM_ZIGZAG_MAX 8 /* reversals located */
+
+typedef struct {
+    double execute_time;
+    double heading;          /* HEADING, deg */
+    size_t n_reversals;      /* located (at most FCM_ZIGZAG_MAX) */
+    double reversal_t[FCM_ZIGZAG_MAX];  /* interpolated times psi_r = +-HEADING */
+    size_t n_extrema;        /* confirmed extrema after reversals 1, 2, ... */
+    double extremum_t[FCM_ZIGZAG_MAX];  /* parabola vertices */
+    double extremum_psi[FCM_ZIGZAG_MAX]; /* psi_r there, deg */
+    double first_overshoot;  /* extremum 1 - HEADING */
+    double second_overshoot; /* |extremum 2| - HEADING */
+    double initial_turning_time; /* reversal 1 - execute */
+    double time_to_check_yaw;    /* extremum 1 - reversal 1 */
+    double period;               /* reversal 3 - reversal 1 */
+} fcm_zigzag_result;
+
+/* Reversal k (1, 2, ...) is where psi_r reaches +HEADING (k odd, from
+ * below) or -HEADING (k even, from above), searched from the sample of
+ * reversal k-1 on: the first sample i with psi_r[i] >= HEADING (or <=
+ * -HEADING), the time interpolated linearly between i-1 and i. This is the
+ * rule the master applies at its communication points. */
+
+/* Zigzag metrics of docs/maneuvers.md from the relative heading psi_r (deg,
+ * fcm_relative_heading_deg) sampled at t, the execute at sample i_exec and
+ * the checking heading `heading` (deg, > 0). Extremum k is the largest
+ * s psi_r sample between the samples of reversals k and k+1 (the end of the
+ * record without reversal k+1), s = +1 for k odd, -1 for k even, refined by
+ * the parabola through it and its neighbours; it counts only if a sample
+ * follows it (otherwise the heading may still be growing). Missing values
+ * are NaN. Returns 0, or -1 if i_exec >= n or heading <= 0. */
+int fcm_zigzag_analyse(const double *t, const double *psi_r, size_t n, size_t i_exec,
+                       double heading, fcm_zigzag_result *r);
+
 #ifdef __cplusplus
 }
 #endif

@@ -106,9 +106,14 @@ void fcm_report_table(const fcm_report *r, const char *title, FILE *out)
         if (r->items[i].group != NULL) grouped = 1;
     char buf[64];
     if (!grouped) {
+        int width = 20; /* the longest key, at least 20 */
+        for (size_t i = 0; i < r->n; i++) {
+            size_t len = strlen(r->items[i].key);
+            if (len > (size_t)width && len < 64) width = (int)len;
+        }
         for (size_t i = 0; i < r->n; i++) {
             fcm_table_value(&r->items[i], buf, sizeof buf);
-            fprintf(out, "  %-20s %14s %s\n", r->items[i].key, buf, r->items[i].unit);
+            fprintf(out, "  %-*s %14s %s\n", width, r->items[i].key, buf, r->items[i].unit);
         }
         return;
     }

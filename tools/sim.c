@@ -319,6 +319,8 @@ int fcm_run(const fcm_fmu *fmu, const fcm_run_config *cfg, fcm_series *out, char
     memset(&s, 0, sizeof s);
     fcm_recorder rec;
     memset(&rec, 0, sizeof rec);
+    fmi2ValueReference *ctl_vr = NULL;
+    double *ctl_values = NULL;
     rec.fmu = fmu;
     fcm_log_env log;
     memset(&log, 0, sizeof log);
@@ -356,6 +358,24 @@ int fcm_run(const fcm_fmu *fmu, const fcm_run_config *cfg, fcm_series *out, char
         goto free_buffers;
     }
 
+    const fcm_controller *ctl = cfg->control;
+    if (ctl != NULL) {
+        ctl_vr = malloc((ctl->n_inputs ? ctl->n_inputs : 1) * sizeof *ctl_vr);
+        ctl_values = malloc((ctl->n_inputs ? ctl->n_inputs : 1) * sizeof *ctl_values);
+        if (ctl_vr == NULL || ctl_values == NULL) {
+            fcm_seterr(err, errlen, "out of memory");
+            goto free_buffers;
+        }
+        for (size_t j = 0; j < ctl->n_inputs; j++) {
+            const fcm_variable *v = fcm_find(fmu, ctl->inputs[j]);
+            if (v == NULL || v->type != FCM_REAL || v->causality != FCM_CAUSALITY_INPUT) {
+                fcm_seterr(err, errlen, "the FMU has no Real input '%s'", ctl->inputs[j]);
+                goto free_buffers;
+            }
+            ctl_vr[j] = v->vr;
+        }
+    }
+
     const fmi2CallbackFunctions callbacks = {fcm_logger, calloc, free, NULL, &log};
     fmi2Component c = f->Instantiate("foilcat", fmi2CoSimulation, fmu->guid, fmu->resource_uri,
                                      &callbacks, fmi2False,
@@ -390,9 +410,30 @@ int fcm_run(const fcm_fmu *fmu, const fcm_run_config *cfg, fcm_series *out, char
     FCM_CHECK(f->EnterInitializationMode(c), "fmi2EnterInitializationMode", cfg->start);
     FCM_CHECK(f->ExitInitializationMode(c), "fmi2ExitInitializationMode", cfg->start);
     if (fcm_record(&rec, &s, cfg->start, err, errlen, &log) != 0) goto free_instance;
+    double t_end = cfg->stop;
     for (size_t k = 0; k < nsteps; k++) {
         double tk = cfg->start + (double)k * cfg->step;
         double tk1 = (k + 1 == nsteps) ? cfg->stop : cfg->start + (double)(k + 1) * cfg->step;
+        if (ctl != NULL) {
+            int stop = 0;
+            for (size_t j = 0; j < ctl->n_inputs; j++) ctl_values[j] = NAN;
+            if (ctl->at_point(ctl->user, &s, ctl_values, &stop, err, errlen) != 0)
+                goto free_instance;
+            if (stop) {
+                t_end = tk;
+                break;
+            }
+            for (size_t j = 0; j < ctl->n_inputs; j++) {
+                if (isnan(ctl_values[j])) continue;
+                st = f->SetReal(c, &ctl_vr[j], 1, &ctl_values[j]);
+                if (st > fmi2Warning) {
+                    fcm_seterr(err, errlen, "fmi2SetReal of '%s' = %.9g returned %s at t=%.9g%s%s",
+                               ctl->inputs[j], ctl_values[j], fcm_status_name(st), tk,
+                               log.last[0] ? ": " : "", log.last);
+                    goto free_instance;
+                }
+            }
+        }
         st = f->DoStep(c, tk, tk1 - tk, fmi2True);
         if (st > fmi2Warning) {
             fmi2Real last = NAN;
@@ -412,12 +453,14 @@ int fcm_run(const fcm_fmu *fmu, const fcm_run_config *cfg, fcm_series *out, char
         if (fcm_record(&rec, &s, tk1, err, errlen, &log) != 0) goto free_instance;
     }
     s.wall_time = fcm_now() - wall0;
-    FCM_CHECK(f->Terminate(c), "fmi2Terminate", cfg->stop);
+    FCM_CHECK(f->Terminate(c), "fmi2Terminate", t_end);
 #undef FCM_CHECK
     rc = 0;
 free_instance:
     f->FreeInstance(c);
 free_buffers:
+    free(ctl_values);
+    free(ctl_vr);
     free(rec.bbuf);
     free(rec.ibuf);
     free(rec.rbuf);

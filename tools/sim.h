@@ -41,12 +41,6 @@ int fcm_assign_parse(fcm_assignments *a, const fcm_fmu *fmu, const char *spec, c
 const char *fcm_assign_get(const fcm_assignments *a, const char *name);
 void fcm_assign_free(fcm_assignments *a);
 
-typedef struct {
-    double start, stop, step; /* communication grid: start + k step, last point stop */
-    int debug_log;            /* fmi2Instantiate loggingOn and fmi2SetDebugLogging */
-    const fcm_assignments *assign;
-} fcm_run_config;
-
 /* The recorded outputs: column c of output variable cols[c] holds n_rows
  * values at time[0..n_rows-1] (column-major, data + c * cap_rows). */
 typedef struct {
@@ -58,8 +52,33 @@ typedef struct {
     double wall_time; /* s, fmi2EnterInitializationMode to the last fmi2DoStep */
 } fcm_series;
 
+/* A master-side controller: at every communication point from which a step
+ * follows (the start, after initialisation, and each point before the
+ * last), once the outputs there are recorded (row s->n_rows - 1, columns
+ * from fcm_series_column stay valid for the whole run), fcm_run calls
+ * at_point, which writes the values of the Real inputs `inputs` (names)
+ * into values[0..n_inputs-1] (NaN: leave that input as it is) and may set
+ * *stop to end the run there: the record then ends at that point and
+ * fmi2Terminate follows. Returns 0, or -1 with a reason that fails the
+ * run. The inputs are set with fmi2SetReal before the next fmi2DoStep. */
+typedef struct {
+    const char *const *inputs;
+    size_t n_inputs;
+    int (*at_point)(void *user, const fcm_series *s, double *values, int *stop, char *err,
+                    size_t errlen);
+    void *user;
+} fcm_controller;
+
+typedef struct {
+    double start, stop, step; /* communication grid: start + k step, last point stop */
+    int debug_log;            /* fmi2Instantiate loggingOn and fmi2SetDebugLogging */
+    const fcm_assignments *assign;
+    const fcm_controller *control; /* NULL: inputs stay as assigned */
+} fcm_run_config;
+
 /* Run one simulation. Returns 0, or -1 with a one-line reason naming the
- * fmi2 function, the variable if any, the time and the FMU's last message.
+ * fmi2 function, the variable if any, the time and the FMU's last message
+ * (a status above fmi2Warning from any call fails the run).
  * `out` is filled on success and must be freed with fcm_series_free (it is
  * left empty on failure). */
 int fcm_run(const fcm_fmu *fmu, const fcm_run_config *cfg, fcm_series *out, char *err,
