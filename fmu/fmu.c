@@ -970,7 +970,7 @@ static bool sameDef(const fc_ModelDef *a, const fc_ModelDef *b)
            a->initialHeave == b->initialHeave && a->initialRoll == b->initialRoll &&
            a->initialPitch == b->initialPitch && a->wavesHeight == b->wavesHeight &&
            a->wavesLength == b->wavesLength && a->wavesDirection == b->wavesDirection &&
-           a->wavesPhase == b->wavesPhase;
+           a->wavesPhase == b->wavesPhase && a->excluded == b->excluded;
 }
 
 static fmi2Status restoreSnapshot(Instance *I, const Snapshot *s)

@@ -255,6 +255,7 @@ typedef struct {
     double wavesLength;     /* [m] */
     double wavesDirection;  /* direction of travel [rad] */
     double wavesPhase;      /* [rad] */
+    unsigned excluded;      /* bits 1 << fc_WrenchId of wrenches left out (studies, tests); 0: all in */
     fc_Logger logger;
 } fc_ModelDef;
 

@@ -145,6 +145,8 @@ static int evaluate(const fc_Model *m, double t, const double *y, double *ydot, 
                                       m->cfg.damping.wettedWeighting ? swRatio : 1.0, &k);
     /* foils and sail come with later releases */
 
+    for (int i = 0; i < FC_WRENCH_TOTAL; i++)
+        if (m->def.excluded & (1u << i)) memset(&w[i], 0, sizeof w[i]);
     fc_Wrench *total = &w[FC_WRENCH_TOTAL];
     for (int i = 0; i < FC_WRENCH_TOTAL; i++) fc_WrenchAdd(total, &w[i]);
 

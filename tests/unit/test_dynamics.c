@@ -34,6 +34,7 @@ static fc_ModelDef quietDef(int solver, double step)
     d.maxStep = step;
     d.tolerance = 1e-10;
     d.hydrostatics = FC_HYDROSTATICS_LINEAR;
+    d.excluded = 1u << FC_WRENCH_HULL | 1u << FC_WRENCH_RUDDERS; /* the rigid body alone */
     d.propulsionMode = FC_PROPULSION_NONE;
     d.initialSpeed = 0.0;
     return d;
@@ -255,6 +256,7 @@ int main(void)
         in.speedTarget = 5.0;
         d = fc_DefaultModelDef();
         d.hydrostatics = FC_HYDROSTATICS_LINEAR;
+        d.excluded = 1u << FC_WRENCH_HULL | 1u << FC_WRENCH_RUDDERS;
         d.solver = FC_SOLVER_RK4;
         d.initialSpeed = 3.0;
         d.initialRoll = 0.03;
@@ -265,7 +267,7 @@ int main(void)
         CHECK_NEAR(&c, out.nu[0], 5.0, 1e-4, "u reaches the set point (time constant 1 s)");
         fc_ModelDestroy(mod);
 
-        /* without hull resistance (not in this release) holding the speed takes no thrust */
+        /* without hull resistance (left out here) holding the speed takes no thrust */
         d.initialSpeed = 5.0;
         d.initialRoll = 0.0;
         mod = fc_ModelCreate(&dampedCfg, NULL, &d, &in, 0.0, err, sizeof err);
