@@ -26,6 +26,10 @@ fc_fmu_test(test_hull_refusal)
 add_executable(test_metrics test_metrics.c)
 target_link_libraries(test_metrics PRIVATE fcm_metrics m)
 add_test(NAME fmu.test_metrics COMMAND test_metrics)
+# maneuver metrics (docs/maneuvers.md) on synthetic turning circles and zigzags
+add_executable(test_maneuver_metrics test_maneuver_metrics.c)
+target_link_libraries(test_maneuver_metrics PRIVATE fcm_metrics m)
+add_test(NAME fmu.test_maneuver_metrics COMMAND test_maneuver_metrics)
 
 # The master CLI: cli_check runs a command and checks its exit status, that
 # stdout is one JSON object with finite values where asked, and that a failure
@@ -93,3 +97,50 @@ fc_cli_test(bad_step --fail "--step"
   -- ${FOILCAT} straight --step -1)
 fc_cli_test(bad_dof --fail "--dof expects heave, roll or pitch"
   -- ${FOILCAT} decay --dof yaw)
+
+# turning-circle and zigzag (docs/maneuvers.md): they run and print one JSON
+# object with every metric key (null while the boat cannot turn; the
+# physical values are the physics' tests), the IMO markers, the CSV; bad
+# maneuver options fail with one line.
+set(FC_TURNING_KEYS rudder_deg,speed,approach_speed,execute_time,advance,advance_L,transfer,tactical_diameter,tactical_diameter_L,steady_diameter,speed_loss,roll_mean,roll_amplitude,heave_mean,heave_amplitude,pitch_mean,pitch_amplitude,initial_turning_time,initial_turning_distance,initial_turning_distance_L,imo_advance_max_L,imo_tactical_diameter_max_L)
+set(FC_ZIGZAG_KEYS rudder_deg,heading_deg,speed,approach_speed,execute_time,first_overshoot,second_overshoot,initial_turning_time,time_to_check_yaw,period,imo_first_overshoot_max)
+fc_cli_test(turning_circle_json
+  --json-has ${FC_TURNING_KEYS}
+  --json-finite rudder_deg,speed,execute_time,imo_advance_max_L,imo_tactical_diameter_max_L
+  --json-range rudder_deg:35:35 --json-range execute_time:20:20
+  --json-range imo_advance_max_L:4.5:4.5 --json-range imo_tactical_diameter_max_L:5:5
+  -- ${FOILCAT} turning-circle --json)
+fc_cli_test(turning_circle_options_csv
+  --json-has ${FC_TURNING_KEYS}
+  --json-range rudder_deg:-20:-20 --json-range execute_time:5:5 --json-range approach_speed:7:7
+  --csv ${CMAKE_CURRENT_BINARY_DIR}/turning.csv:201
+  -- ${FOILCAT} turning-circle --rudder -20 --approach 5 --speed 7 --stop-time 10 --json
+     --out ${CMAKE_CURRENT_BINARY_DIR}/turning.csv)
+fc_cli_test(zigzag_10_10_json
+  --json-has ${FC_ZIGZAG_KEYS},imo_second_overshoot_max
+  --json-finite rudder_deg,heading_deg,speed,execute_time
+  --json-range rudder_deg:10:10 --json-range heading_deg:10:10
+  -- ${FOILCAT} zigzag --rudder 10 --heading 10 --json)
+fc_cli_test(zigzag_default_json
+  --json-has ${FC_ZIGZAG_KEYS}
+  --json-range rudder_deg:20:20 --json-range heading_deg:20:20
+  --json-range imo_first_overshoot_max:25:25
+  -- ${FOILCAT} zigzag --stop-time 40 --json)
+fc_cli_test(turning_bad_rudder_text --fail "--rudder expects a finite number, got 'abc'"
+  -- ${FOILCAT} turning-circle --rudder abc)
+fc_cli_test(turning_bad_rudder_range --fail "--rudder must be within -90\\.\\.90 deg, got '95'"
+  -- ${FOILCAT} turning-circle --rudder 95)
+fc_cli_test(zigzag_bad_rudder_range --fail "--rudder for zigzag .* got '91'"
+  -- ${FOILCAT} zigzag --rudder 91)
+fc_cli_test(zigzag_bad_rudder_text --fail "--rudder expects a finite number, got 'ten'"
+  -- ${FOILCAT} zigzag --rudder ten --heading 10)
+fc_cli_test(zigzag_bad_heading_text --fail "--heading expects a finite number, got 'x'"
+  -- ${FOILCAT} zigzag --heading x)
+fc_cli_test(zigzag_bad_heading_range --fail "--heading must be above 0 and at most 90 deg, got '0'"
+  -- ${FOILCAT} zigzag --heading 0)
+fc_cli_test(maneuver_bad_approach --fail "--approach must not be negative"
+  -- ${FOILCAT} zigzag --approach -1)
+fc_cli_test(maneuver_stop_before_execute --fail "--stop-time 10 must be after the execute time 20"
+  -- ${FOILCAT} turning-circle --stop-time 10)
+fc_cli_test(turning_no_heading_option --fail "unknown option '--heading' for scenario turning-circle"
+  -- ${FOILCAT} turning-circle --heading 10)
