@@ -165,7 +165,19 @@ def plot(series, out, kind, metrics=None, title=None, execute_time=None, rudder_
             txt += "\n(psi_r never reached the checking heading: no reversal)"
         axt.text(0.02, 0.02, txt, transform=axt.transAxes, fontsize=8.5, va="bottom",
                  bbox=dict(boxstyle="round", fc="white", alpha=0.8))
-    axt.set_aspect("equal", adjustable="datalim")
+    if ie is not None:
+        # frame the maneuver: everything after the execute, a stretch of the approach
+        px, py = x[ie:], y[ie:]
+        ok = np.isfinite(px) & np.isfinite(py)
+        if ok.sum() > 1:
+            x0b, x1b, y0b, y1b = px[ok].min(), px[ok].max(), py[ok].min(), py[ok].max()
+            hx = 0.75 * max(x1b - x0b, y1b - y0b, 1.0)
+            hy = max(0.75 * (y1b - y0b), 0.4 * hx)
+            hx = max(hx, 0.75 * (x1b - x0b))
+            xm, ym = 0.5 * (x0b + x1b), 0.5 * (y0b + y1b)
+            axt.set_xlim(xm - hx, xm + hx)
+            axt.set_ylim(ym - hy, ym + hy)
+    axt.set_aspect("equal", adjustable="box")
     axt.set_xlabel("x [m]")
     axt.set_ylabel("y [m] (to port)")
     axt.grid(True, alpha=0.3)

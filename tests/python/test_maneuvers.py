@@ -1,0 +1,171 @@
+"""Turning circles and zigzags through the FMU: tools/maneuvers.py (fmpy)
+runs them as docs/maneuvers.md says, and agrees with the C master
+(`foilcat turning-circle`, `foilcat zigzag`) within 1 % on advance,
+tactical diameter and the overshoots.
+
+Until the hull and rudder forces are in the FMU the boat does not turn and
+those metrics are NaN on both sides: the comparison is then skipped with a
+message (it fails if only one side is NaN). Until the master has the
+scenarios, the comparison is skipped as well."""
+
+import csv
+import json
+import math
+import pathlib
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+SCRIPT = ROOT / "tools" / "maneuvers.py"
+sys.path.insert(0, str(ROOT / "tools"))
+import maneuvers as mv  # noqa: E402
+
+FN_03 = 0.3 * math.sqrt(mv.G * mv.L)  # m/s
+
+
+def run_script(args, timeout=300):
+    cmd = [sys.executable, str(SCRIPT)] + [str(a) for a in args]
+    r = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
+    assert r.returncode == 0, f"{' '.join(cmd)}\nstdout: {r.stdout}\nstderr: {r.stderr}"
+    return r
+
+
+def read_csv(path):
+    with open(path, newline="") as f:
+        rows = list(csv.reader(f))
+    return rows[0], np.array([[float(x) for x in r] for r in rows[1:] if r])
+
+
+def test_script_turning_circle(fmu_path, model_description, tmp_path):
+    out, png = tmp_path / "tc.csv", tmp_path / "tc.png"
+    r = run_script(["turning-circle", "--fmu", fmu_path, "--speed", 5, "--rudder", 35,
+                    "--foils", "none", "--json", "--out", out, "--plot", png])
+    m = json.loads(r.stdout, parse_constant=lambda c: pytest.fail(f"JSON has {c}"))
+    for k in mv.TURNING_KEYS + ("rudder_deg", "speed", "execute_time", "imo_advance_max_L",
+                                "imo_tactical_diameter_max_L"):
+        assert k in m, k
+    assert m["rudder_deg"] == 35.0 and m["imo_advance_max_L"] == 4.5
+    assert m["speed"] == pytest.approx(5.0, rel=1e-3)
+    assert m["execute_time"] == pytest.approx(20.0, abs=1e-9)
+    header, data = read_csv(out)
+    outputs = [v.name for v in model_description.modelVariables
+               if v.causality == "output" and v.type != "String"]
+    assert header == ["time"] + outputs
+    t = data[:, 0]
+    assert t[0] == 0.0 and np.allclose(np.diff(t), 0.05)
+    rud = data[:, header.index("rudder.angle")]
+    # rudder.command 0 before the execute (the first point at or after 20 s), +35 deg after
+    assert np.all(rud[t <= 20.0 + 1e-9] == 0.0)
+    assert rud[-1] == pytest.approx(math.radians(35.0), rel=1e-9)
+    if math.isfinite(m["heading_change"] or math.nan) and m["heading_change"] >= 720.0:
+        assert mv.relative_heading_deg(data[:, header.index("attitude.yaw")], 400)[-1] >= 720
+    else:  # no 720 deg: the run went to the default stop time t_e + 300 s
+        assert t[-1] == pytest.approx(320.0)
+    # the metrics recomputed from the CSV are the same
+    again = mv.turning_circle_metrics(mv.read_csv(str(out)), 20.0, 35.0)
+    for k in ("advance", "tactical_diameter", "steady_diameter", "speed_loss"):
+        a, b = m[k], again[k]
+        assert (a is None and math.isnan(b)) or a == pytest.approx(b, rel=1e-12), k
+    assert png.read_bytes()[:4] == b"\x89PNG"
+
+
+def test_script_zigzag(fmu_path, tmp_path):
+    out = tmp_path / "zz.csv"
+    r = run_script(["zigzag", "--fmu", fmu_path, "--speed", 7.717, "--rudder", 20, "--heading",
+                    20, "--json", "--out", out, "--plot", tmp_path / "zz.png"])
+    m = json.loads(r.stdout, parse_constant=lambda c: pytest.fail(f"JSON has {c}"))
+    for k in mv.ZIGZAG_KEYS + ("rudder_deg", "heading_deg", "speed", "execute_time",
+                               "imo_first_overshoot_max"):
+        assert k in m, k
+    assert m["imo_first_overshoot_max"] == 25.0
+    header, data = read_csv(out)
+    t, rud = data[:, 0], data[:, header.index("rudder.angle")]
+    assert np.all(rud[t <= 20.0 + 1e-9] == 0.0)
+    if not m["reversal_times"]:
+        # never reached +20 deg: +20 deg rudder to the default stop time
+        assert t[-1] == pytest.approx(220.0)
+        assert rud[-1] == pytest.approx(math.radians(20.0), rel=1e-9)
+    assert (tmp_path / "zz.png").stat().st_size > 10000
+    # human-readable output without --json
+    r = run_script(["metrics", "zigzag", out, "--rudder", 20, "--heading", 20])
+    assert "first_overshoot" in r.stdout
+
+
+def test_script_refuses_bad_input(fmu_path, tmp_path):
+    r = subprocess.run([sys.executable, str(SCRIPT), "turning-circle", "--fmu",
+                        str(tmp_path / "none.fmu")], capture_output=True, text=True, timeout=60)
+    assert r.returncode == 1 and "FMU not found" in r.stderr
+    r = subprocess.run([sys.executable, str(SCRIPT), "turning-circle", "--fmu", fmu_path,
+                        "--set", "no.such.variable=1"], capture_output=True, text=True, timeout=60)
+    assert r.returncode == 1 and "no.such.variable" in r.stderr
+
+
+# ---------------------------------------------------------------------------
+# the C master and the fmpy script on the same cases
+
+CASES = [
+    ("turning-circle", ["--speed", "5", "--rudder", "35"],
+     dict(speed=5.0, rudder_deg=35.0), ("advance", "tactical_diameter")),
+    ("turning-circle", ["--speed", repr(FN_03), "--rudder", "35"],
+     dict(speed=FN_03, rudder_deg=35.0), ("advance", "tactical_diameter")),
+    ("zigzag", ["--speed", "7.717", "--rudder", "20", "--heading", "20"],
+     dict(speed=7.717, rudder_deg=20.0, heading_deg=20.0), ("first_overshoot", "second_overshoot")),
+]
+
+
+def _num(v):
+    return math.nan if v is None else float(v)
+
+
+@pytest.mark.parametrize("scenario,args,kw,keys", CASES,
+                         ids=["turning-circle-5", "turning-circle-Fn0.3", "zigzag-20-20"])
+def test_master_and_fmpy_agree(master_path, fmu_path, tmp_path, scenario, args, kw, keys):
+    out_csv = tmp_path / "master.csv"
+    cmd = [master_path, scenario, "--fmu", fmu_path, "--foils", "none"] + args + \
+          ["--out", str(out_csv), "--json"]
+    r = subprocess.run(cmd, capture_output=True, text=True, timeout=300)
+    if r.returncode != 0 and "unknown scenario" in r.stderr:
+        pytest.skip(f"the C master has no '{scenario}' scenario yet: {r.stderr.strip()}")
+    assert r.returncode == 0, f"{' '.join(cmd)}\nstdout: {r.stdout}\nstderr: {r.stderr}"
+    master = json.loads(r.stdout)
+    assert isinstance(master, dict)
+
+    run = mv.run_turning_circle if scenario == "turning-circle" else mv.run_zigzag
+    series, mine = run(fmu=fmu_path, foils=0, **kw)
+
+    def diagnostics():
+        """Where the two runs differ, for the failure message."""
+        lines = [f"master: {json.dumps({k: master.get(k) for k in keys})}",
+                 f"fmpy:   {json.dumps(mv.to_jsonable({k: mine[k] for k in keys}))}"]
+        try:
+            mc = mv.read_csv(str(out_csv))
+            n = min(len(mc["time"]), len(series["time"]))
+            lines.append(f"rows: master {len(mc['time'])}, fmpy {len(series['time'])}")
+            for name in ("rudder.angle", "attitude.yaw", "position.x", "position.y"):
+                if name in mc:
+                    d = np.max(np.abs(mc[name][:n] - series[name][:n]))
+                    lines.append(f"max |{name} master - fmpy| over {n} rows: {d:.3g}")
+        except (OSError, ValueError, KeyError) as e:
+            lines.append(f"(no series comparison: {e})")
+        return "\n".join(lines)
+
+    missing = [k for k in keys if k not in master]
+    assert not missing, f"the master's JSON lacks {missing}\n{diagnostics()}"
+    both_nan, compared = [], []
+    for k in keys:
+        a, b = _num(master[k]), _num(mine[k])
+        if math.isnan(a) and math.isnan(b):
+            both_nan.append(k)
+            continue
+        assert math.isfinite(a) and math.isfinite(b), \
+            f"{k}: only one side is NaN (master {a}, fmpy {b})\n{diagnostics()}"
+        assert abs(a - b) <= 0.01 * max(abs(a), abs(b)) + 1e-9, \
+            f"{k}: master {a!r} and fmpy {b!r} differ by more than 1 %\n{diagnostics()}"
+        compared.append(k)
+    if not compared:
+        pytest.skip(f"{', '.join(both_nan)} NaN on both sides (max heading change: master "
+                    f"{master.get('heading_change', 'n/a')}, fmpy {mine['heading_change']:.3g} "
+                    f"deg): the boat does not turn yet (no hull or rudder forces in the FMU)")
