@@ -441,9 +441,11 @@ static int fcm_maneuver_run(fcm_context *ctx, fcm_report *rep, int zigzag, char 
         FCM_ADD(rep, NULL, "advance", "m", r.advance, 0);
         FCM_ADD(rep, NULL, "advance_L", "L", r.advance_L, 0);
         FCM_ADD(rep, NULL, "transfer", "m", r.transfer, 0);
+        FCM_ADD(rep, NULL, "transfer_L", "L", r.transfer_L, 0);
         FCM_ADD(rep, NULL, "tactical_diameter", "m", r.tactical_diameter, 0);
         FCM_ADD(rep, NULL, "tactical_diameter_L", "L", r.tactical_diameter_L, 0);
         FCM_ADD(rep, NULL, "steady_diameter", "m", r.steady_diameter, 0);
+        FCM_ADD(rep, NULL, "steady_diameter_L", "L", r.steady_diameter_L, 0);
         FCM_ADD(rep, NULL, "speed_loss", "", r.speed_loss, 0);
         FCM_ADD(rep, NULL, "roll_mean", "deg", r.roll_mean, 0);
         FCM_ADD(rep, NULL, "roll_amplitude", "deg", r.roll_amplitude, 0);
@@ -454,6 +456,7 @@ static int fcm_maneuver_run(fcm_context *ctx, fcm_report *rep, int zigzag, char 
         FCM_ADD(rep, NULL, "initial_turning_time", "s", r.initial_turning_time, 0);
         FCM_ADD(rep, NULL, "initial_turning_distance", "m", r.initial_turning_distance, 0);
         FCM_ADD(rep, NULL, "initial_turning_distance_L", "L", r.initial_turning_distance_L, 0);
+        FCM_ADD(rep, NULL, "heading_change", "deg", r.max_heading_change, 0);
         FCM_ADD(rep, NULL, "imo_advance_max_L", "L", 4.5, 0);
         FCM_ADD(rep, NULL, "imo_tactical_diameter_max_L", "L", 5.0, 0);
     } else {
@@ -471,6 +474,7 @@ static int fcm_maneuver_run(fcm_context *ctx, fcm_report *rep, int zigzag, char 
         FCM_ADD(rep, NULL, "initial_turning_time", "s", r.initial_turning_time, 0);
         FCM_ADD(rep, NULL, "time_to_check_yaw", "s", r.time_to_check_yaw, 0);
         FCM_ADD(rep, NULL, "period", "s", r.period, 0);
+        FCM_ADD(rep, NULL, "heading_change", "deg", r.max_heading_change, 0);
         /* IMO MSC.137(76) markers: 10/10 (both, by L/U0) and 20/20 (first) */
         double lu = FCM_LENGTH_L / u0; /* s; NaN or Inf at U0 <= 0 */
         if (st.m.rudder_deg == 10.0 && st.m.heading_deg == 10.0) {

@@ -412,8 +412,9 @@ int fcm_turning_analyse(const double *t, const double *x, const double *y, const
                         const double *z, size_t n, size_t i_exec, fcm_turning_result *r)
 {
     r->execute_time = r->speed0 = NAN;
-    r->advance = r->advance_L = r->transfer = NAN;
-    r->tactical_diameter = r->tactical_diameter_L = r->steady_diameter = NAN;
+    r->advance = r->advance_L = r->transfer = r->transfer_L = NAN;
+    r->tactical_diameter = r->tactical_diameter_L = NAN;
+    r->steady_diameter = r->steady_diameter_L = NAN;
     r->steady_t0 = r->steady_t1 = r->speed_loss = NAN;
     r->roll_mean = r->roll_amplitude = r->heave_mean = r->heave_amplitude = NAN;
     r->pitch_mean = r->pitch_amplitude = NAN;
@@ -454,6 +455,7 @@ int fcm_turning_analyse(const double *t, const double *x, const double *y, const
     r->advance = fcm_interp_at(t, a, n, t90);
     r->advance_L = r->advance / FCM_LENGTH_L;
     r->transfer = fabs(fcm_interp_at(t, c, n, t90));
+    r->transfer_L = r->transfer / FCM_LENGTH_L;
     r->tactical_diameter = fabs(fcm_interp_at(t, c, n, t180));
     r->tactical_diameter_L = r->tactical_diameter / FCM_LENGTH_L;
     if (!isnan(t10)) {
@@ -495,7 +497,10 @@ int fcm_turning_analyse(const double *t, const double *x, const double *y, const
             zmax = fmax(zmax, z[i]);
         }
         double xc, yc, rad;
-        if (fcm_circle_fit(fx, fy, m, &xc, &yc, &rad, NULL) == 0) r->steady_diameter = 2.0 * rad;
+        if (fcm_circle_fit(fx, fy, m, &xc, &yc, &rad, NULL) == 0) {
+            r->steady_diameter = 2.0 * rad;
+            r->steady_diameter_L = r->steady_diameter / FCM_LENGTH_L;
+        }
         double us = fcm_mean_between(t, speed, n, ta, tb);
         if (r->speed0 > 0.0) r->speed_loss = 1.0 - us / r->speed0;
         if (m > 0) {
@@ -525,8 +530,12 @@ int fcm_zigzag_analyse(const double *t, const double *psi_r, size_t n, size_t i_
         r->reversal_t[k] = r->extremum_t[k] = r->extremum_psi[k] = NAN;
     r->first_overshoot = r->second_overshoot = NAN;
     r->initial_turning_time = r->time_to_check_yaw = r->period = NAN;
+    r->max_heading_change = NAN;
     if (i_exec >= n || !(heading > 0.0)) return -1;
     r->execute_time = t[i_exec];
+    r->max_heading_change = 0.0;
+    for (size_t i = i_exec; i < n; i++)
+        if (fabs(psi_r[i]) > r->max_heading_change) r->max_heading_change = fabs(psi_r[i]);
 
     size_t idx[FCM_ZIGZAG_MAX];
     size_t from = i_exec;

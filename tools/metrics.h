@@ -141,9 +141,9 @@ typedef struct {
     double execute_time;       /* t at the execute sample */
     double speed0;             /* U0: speed at the execute */
     double advance, advance_L; /* a at |psi_r| = 90 deg */
-    double transfer;           /* |c| at |psi_r| = 90 deg */
+    double transfer, transfer_L; /* |c| at |psi_r| = 90 deg */
     double tactical_diameter, tactical_diameter_L; /* |c| at |psi_r| = 180 deg */
-    double steady_diameter;    /* 2 r of the Kasa fit over the steady window */
+    double steady_diameter, steady_diameter_L; /* 2 r of the Kasa fit, steady window */
     double steady_t0, steady_t1; /* the steady window (times), NaN if none */
     double speed_loss;         /* 1 - U_s / U0 */
     double roll_mean, roll_amplitude;   /* deg */
@@ -179,6 +179,7 @@ typedef struct {
     double initial_turning_time; /* reversal 1 - execute */
     double time_to_check_yaw;    /* extremum 1 - reversal 1 */
     double period;               /* reversal 3 - reversal 1 */
+    double max_heading_change;   /* max |psi_r| from the execute on, deg */
 } fcm_zigzag_result;
 
 /* Reversal k (1, 2, ...) is where psi_r reaches +HEADING (k odd, from

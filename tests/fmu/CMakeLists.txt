@@ -102,8 +102,8 @@ fc_cli_test(bad_dof --fail "--dof expects heave, roll or pitch"
 # object with every metric key (null while the boat cannot turn; the
 # physical values are the physics' tests), the IMO markers, the CSV; bad
 # maneuver options fail with one line.
-set(FC_TURNING_KEYS rudder_deg,speed,approach_speed,execute_time,advance,advance_L,transfer,tactical_diameter,tactical_diameter_L,steady_diameter,speed_loss,roll_mean,roll_amplitude,heave_mean,heave_amplitude,pitch_mean,pitch_amplitude,initial_turning_time,initial_turning_distance,initial_turning_distance_L,imo_advance_max_L,imo_tactical_diameter_max_L)
-set(FC_ZIGZAG_KEYS rudder_deg,heading_deg,speed,approach_speed,execute_time,first_overshoot,second_overshoot,initial_turning_time,time_to_check_yaw,period,imo_first_overshoot_max)
+set(FC_TURNING_KEYS rudder_deg,speed,approach_speed,execute_time,advance,advance_L,transfer,transfer_L,tactical_diameter,tactical_diameter_L,steady_diameter,steady_diameter_L,speed_loss,roll_mean,roll_amplitude,heave_mean,heave_amplitude,pitch_mean,pitch_amplitude,initial_turning_time,initial_turning_distance,initial_turning_distance_L,heading_change,imo_advance_max_L,imo_tactical_diameter_max_L)
+set(FC_ZIGZAG_KEYS rudder_deg,heading_deg,speed,approach_speed,execute_time,first_overshoot,second_overshoot,initial_turning_time,time_to_check_yaw,period,heading_change,imo_first_overshoot_max)
 fc_cli_test(turning_circle_json
   --json-has ${FC_TURNING_KEYS}
   --json-finite rudder_deg,speed,execute_time,imo_advance_max_L,imo_tactical_diameter_max_L

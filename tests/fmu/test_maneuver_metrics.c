@@ -228,6 +228,7 @@ static void test_turning(int sense)
      * linear interpolation is good to the third order: R dphi^3 / 16 =
      * 8e-6 R; hold it to 2e-5 */
     check_rel("transfer", r.transfer, R, 2e-5);
+    check_rel("transfer / L", r.transfer_L, R / FCM_LENGTH_L, 2e-5);
     {
         size_t i90 = tr.ie;
         while (fabs(omega * (tr.t[i90] - te)) < pi / 2) i90++;
@@ -251,6 +252,7 @@ static void test_turning(int sense)
     /* steady diameter: all the fitted points lie on the circle, so the fit
      * is exact to rounding (1e-9) */
     check_rel("steady diameter (Kasa fit, exact circle)", r.steady_diameter, 2.0 * R, 1e-9);
+    check_rel("steady diameter / L", r.steady_diameter_L, 2.0 * R / FCM_LENGTH_L, 1e-9);
     check_abs("steady window starts at 360 deg", r.steady_t0, te + 2.0 * pi / omega, 1e-9);
     check_abs("steady window ends at 720 deg", r.steady_t1, te + 4.0 * pi / omega, 1e-9);
     /* speed: constant U_s over the window */
@@ -427,6 +429,11 @@ static void test_zigzag(void)
     }
     check_rel("time to check yaw", z.time_to_check_yaw, ext1_t - rev1, 2e-3);
     check_abs("extremum 2 value", z.extremum_psi[1], ext2, 2e-4 * so);
+    {
+        double m = 0.0; /* the largest sample |psi_r| (no refinement: a record maximum) */
+        for (size_t i = ie; i < n; i++) m = fmax(m, fabs(zigzag_psi(t[i] - te)));
+        check_abs("heading change (largest |psi_r| sample)", z.max_heading_change, m, 1e-9);
+    }
 
     /* the record stops while the heading still grows after reversal 1 */
     size_t n_short = ie + (size_t)ceil((ext1_t - 3.0) / dt) + 1;
@@ -441,8 +448,8 @@ static void test_zigzag(void)
     for (size_t i = 0; i < n; i++) psi[i] = 0.3;
     fcm_relative_heading_deg(psi, n, ie, psi_r);
     fcm_zigzag_analyse(t, psi_r, n, ie, zH, &z);
-    check_true("no turn: everything NaN",
-               z.n_reversals == 0 && isnan(z.first_overshoot) && isnan(z.second_overshoot) &&
+    check_true("no turn: everything NaN, heading change 0",
+               z.n_reversals == 0 && z.max_heading_change == 0.0 && isnan(z.first_overshoot) && isnan(z.second_overshoot) &&
                    isnan(z.initial_turning_time) && isnan(z.time_to_check_yaw) &&
                    isnan(z.period));
     check_true("heading 0 refused", fcm_zigzag_analyse(t, psi_r, n, ie, 0.0, &z) == -1);
