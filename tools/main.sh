@@ -4,7 +4,9 @@
 #
 #   tools/main.sh
 #
-# Scenarios: straight; decay in heave, roll and pitch. For each scenario NAME:
+# Scenarios: straight; decay in heave, roll and pitch; then the maneuvers
+# (bare-hull turning circles across speeds, a 20/20 zigzag; see below).
+# For each of the first scenarios NAME:
 # results/NAME.csv (time series), results/NAME.json (metrics, as foilcat
 # --json prints them), results/NAME.txt (the master's own metrics table),
 # results/NAME.png (heave, roll, pitch, speed).
@@ -134,6 +136,77 @@ PYEOF
   if [ "${#csvs[@]}" -gt 0 ]; then
     "$PY" "$ROOT/tools/plot_timeseries.py" "${csvs[@]}" || failed+=("plots")
   fi
+fi
+
+# Maneuvers (docs/maneuvers.md) through the C master: bare-hull turning
+# circles with 35 deg of rudder at the Froude numbers below (Fn = U /
+# sqrt(g L), L = 13.45 m) and a 20/20 zigzag at 15 kn, two runs at a time.
+# results/turning-circle-FnX.{csv,json,png}, results/zigzag-20-20.{csv,json,png},
+# results/maneuvers.{csv,json} (the table's metrics, all runs), the table on
+# stdout. A master without the scenarios is noted and skipped.
+MAN_FN=(0.1 0.2 0.3 0.45 0.6 0.85)
+MAN=()  # name | kind | foilcat arguments
+for fn in "${MAN_FN[@]}"; do
+  u="$(awk -v fn="$fn" 'BEGIN { printf "%.4f", fn * sqrt(9.81 * 13.45) }')"
+  MAN+=("turning-circle-Fn$fn|turning-circle|turning-circle --foils none --rudder 35 --speed $u")
+done
+MAN+=("zigzag-20-20|zigzag|zigzag --foils none --rudder 20 --heading 20 --speed 7.717")
+
+MAN_TMP="$(mktemp -d)"
+trap 'rm -rf "$MAN_TMP"' EXIT
+run_maneuver() {  # name, foilcat arguments...
+  local name="$1"; shift
+  rm -f "$RES/$name.csv" "$RES/$name.json" "$RES/$name.png"
+  if "$MASTER" "$@" --out "$RES/$name.csv" --json > "$RES/$name.json" 2> "$MAN_TMP/$name.err"; then
+    echo ok > "$MAN_TMP/$name.rc"
+  elif grep -q "unknown scenario" "$MAN_TMP/$name.err"; then
+    echo skip > "$MAN_TMP/$name.rc"
+  else
+    echo fail > "$MAN_TMP/$name.rc"
+  fi
+}
+for entry in "${MAN[@]}"; do
+  name="${entry%%|*}"
+  read -r -a args <<< "${entry##*|}"
+  echo "main: foilcat ${args[*]}"
+  while [ "$(jobs -rp | wc -l)" -ge 2 ]; do wait -n || true; done
+  run_maneuver "$name" "${args[@]}" &
+done
+wait
+
+man_json=()
+declare -A man_kind=()
+skipped=()
+for entry in "${MAN[@]}"; do
+  name="${entry%%|*}"
+  rest="${entry#*|}"
+  case "$(cat "$MAN_TMP/$name.rc" 2>/dev/null || echo fail)" in
+    ok) man_json+=("$RES/$name.json"); man_kind[$name]="${rest%%|*}" ;;
+    skip) skipped+=("$name"); rm -f "$RES/$name.csv" "$RES/$name.json" ;;
+    *) echo "main: maneuver $name failed: $(tail -n 1 "$MAN_TMP/$name.err")" >&2
+       failed+=("$name") ;;
+  esac
+done
+if [ "${#skipped[@]}" -gt 0 ]; then
+  echo "main: note: the master has no turning-circle/zigzag scenario yet; skipped ${skipped[*]}"
+fi
+if [ "${#man_json[@]}" -gt 0 ]; then
+  echo
+  "$PY" "$ROOT/tools/maneuvers.py" table "${man_json[@]}" \
+    --csv "$RES/maneuvers.csv" --json "$RES/maneuvers.json" || failed+=("maneuvers-table")
+  echo
+  for kind in turning-circle zigzag; do
+    csvs=()
+    for entry in "${MAN[@]}"; do
+      name="${entry%%|*}"
+      if [ "${man_kind[$name]:-}" = "$kind" ] && [ -s "$RES/$name.csv" ]; then
+        csvs+=("$RES/$name.csv")
+      fi
+    done
+    if [ "${#csvs[@]}" -gt 0 ]; then
+      "$PY" "$ROOT/tools/plot_maneuvers.py" "$kind" "${csvs[@]}" || failed+=("$kind-plots")
+    fi
+  done
 fi
 
 echo "main: results in $RES"

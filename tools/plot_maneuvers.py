@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Plot a turning circle or a zigzag as one PNG (matplotlib, Agg backend).
 
-    .venv/bin/python tools/plot_maneuvers.py turning-circle results/turning-circle-Fn0.30.csv \\
+    .venv/bin/python tools/plot_maneuvers.py turning-circle results/turning-circle-Fn0.30.csv [...] \\
         [--json METRICS.json] [--rudder 35] [--approach 20] [--out PNG]
     .venv/bin/python tools/plot_maneuvers.py zigzag results/zigzag-20-20.csv \\
         [--rudder 20 --heading 20] [--out PNG]
@@ -191,42 +191,57 @@ def plot(series, out, kind, metrics=None, title=None, execute_time=None, rudder_
     return out
 
 
-def main(argv=None):
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("kind", choices=("turning-circle", "zigzag"))
-    ap.add_argument("csv", help="time series (foilcat --out, maneuvers.py --out)")
-    ap.add_argument("--json", help="metrics of the run (foilcat --json, maneuvers.py --json)")
-    ap.add_argument("--rudder", type=float)
-    ap.add_argument("--heading", type=float)
-    ap.add_argument("--approach", type=float, help="execute time (default: the JSON's, or 20 s)")
-    ap.add_argument("--title")
-    ap.add_argument("--out", help="PNG (default: the CSV's name with .png)")
-    a = ap.parse_args(argv)
-    try:
-        s = mv.read_csv(a.csv)
-        m = mv.load_metrics(a.json) if a.json else {}
-    except (OSError, ValueError) as e:
-        print(f"plot_maneuvers: {e}", file=sys.stderr)
-        return 1
-    execute_time = a.approach
+def plot_csv(kind, path, json_path=None, out=None, rudder=None, heading=None, approach=None,
+             title=None):
+    """Plot one CSV; the metrics from json_path, or from the JSON beside the
+    CSV (same name), or computed from the CSV. Returns the PNG path."""
+    s = mv.read_csv(path)
+    stem = os.path.splitext(path)[0]
+    if json_path is None and os.path.isfile(stem + ".json"):
+        json_path = stem + ".json"
+    m = mv.load_metrics(json_path) if json_path else {}
+    execute_time = approach
     if execute_time is None:
         execute_time = _v(m, "execute_time")
         if not math.isfinite(execute_time):
             execute_time = mv.APPROACH
     if not m:
-        if a.kind == "turning-circle":
-            m = mv.turning_circle_metrics(s, execute_time, 35.0 if a.rudder is None else a.rudder)
+        if kind == "turning-circle":
+            m = mv.turning_circle_metrics(s, execute_time, 35.0 if rudder is None else rudder)
         else:
-            m = mv.zigzag_metrics(s, execute_time, 20.0 if a.rudder is None else a.rudder,
-                                  20.0 if a.heading is None else a.heading)
-    rud = a.rudder if a.rudder is not None else _v(m, "rudder_deg")
-    hd = a.heading if a.heading is not None else _v(m, "heading_deg")
-    out = a.out or os.path.splitext(a.csv)[0] + ".png"
-    title = a.title or f"foilcat {a.kind}: {os.path.splitext(os.path.basename(a.csv))[0]}"
-    plot(s, out, a.kind, m, title, execute_time,
-         rud if math.isfinite(rud) else None, hd if math.isfinite(hd) else None)
-    print(f"plot: {out}")
-    return 0
+            m = mv.zigzag_metrics(s, execute_time, 20.0 if rudder is None else rudder,
+                                  20.0 if heading is None else heading)
+    rud = rudder if rudder is not None else _v(m, "rudder_deg")
+    hd = heading if heading is not None else _v(m, "heading_deg")
+    out = out or stem + ".png"
+    title = title or f"foilcat {kind}: {os.path.basename(stem)}"
+    return plot(s, out, kind, m, title, execute_time,
+                rud if math.isfinite(rud) else None, hd if math.isfinite(hd) else None)
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("kind", choices=("turning-circle", "zigzag"))
+    ap.add_argument("csv", nargs="+", help="time series (foilcat --out, maneuvers.py --out)")
+    ap.add_argument("--json", help="metrics of the run (foilcat --json, maneuvers.py --json); "
+                    "default: NAME.json beside NAME.csv if there is one")
+    ap.add_argument("--rudder", type=float)
+    ap.add_argument("--heading", type=float)
+    ap.add_argument("--approach", type=float, help="execute time (default: the JSON's, or 20 s)")
+    ap.add_argument("--title")
+    ap.add_argument("--out", help="PNG (default: the CSV's name with .png; one CSV only)")
+    a = ap.parse_args(argv)
+    if len(a.csv) > 1 and (a.out or a.json):
+        ap.error("--out and --json take one CSV")
+    failed = 0
+    for path in a.csv:
+        try:
+            out = plot_csv(a.kind, path, a.json, a.out, a.rudder, a.heading, a.approach, a.title)
+            print(f"plot: {out}")
+        except (OSError, ValueError, KeyError) as e:
+            print(f"plot_maneuvers: {path}: {e}", file=sys.stderr)
+            failed += 1
+    return 1 if failed else 0
 
 
 if __name__ == "__main__":
