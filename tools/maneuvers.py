@@ -546,14 +546,6 @@ def default_fmu():
     return os.environ.get("FOILCAT_FMU") or str(ROOT / "build" / "FoilingCatamaran.fmu")
 
 
-def _stderr_logger(component, instance, status, category, message):
-    label = ["OK", "Warning", "Discard", "Error", "Fatal", "Pending"][status] \
-        if 0 <= status <= 5 else str(status)
-    text = message.decode("utf-8", "replace") if message else ""
-    print(f"fmu [{label}] {text}", file=sys.stderr)
-    return None
-
-
 def _parse_value(type_, text):
     if type_ == "Real":
         return float(text)
@@ -573,12 +565,10 @@ def simulate(logic, fmu=None, speed=5.0, stop_time=None, step=STEP, foils=None, 
     ends the run when it is done. `settings`: (name, value text) pairs
     applied last, as the master's --set. Returns the series: {"time": array,
     output name: array}, every non-String output at every point."""
-    from ctypes import byref
+    import contextlib
 
-    from fmpy import calloc, free, extract, read_model_description
-    from fmpy.fmi2 import (FMU2Slave, fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE,
-                           fmi2CallbackFunctions, fmi2CallbackLoggerTYPE)
-    from fmpy.logging import addLoggerProxy
+    from fmpy import extract, read_model_description
+    from fmpy.fmi2 import FMU2Slave
 
     fmu = fmu or default_fmu()
     if not os.path.isfile(fmu):
@@ -621,17 +611,18 @@ def simulate(logic, fmu=None, speed=5.0, stop_time=None, step=STEP, foils=None, 
     tmp = tempfile.mkdtemp(prefix="foilcat-maneuver-")
     slave = None
     rows, times = [], []
+    stack = contextlib.ExitStack()
     try:
         extract(fmu, tmp)
         slave = FMU2Slave(guid=md.guid, unzipDirectory=tmp,
                           modelIdentifier=md.coSimulation.modelIdentifier,
                           instanceName="maneuvers")
-        cb = fmi2CallbackFunctions()
-        cb.logger = fmi2CallbackLoggerTYPE(_stderr_logger)
-        cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
-        cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
-        addLoggerProxy(byref(cb))
-        slave.instantiate(callbacks=cb)
+        # fmpy's default callbacks (their native proxy formats the FMU's
+        # "%s" messages; a second proxy would replace fmpy's one global
+        # logger slot); the messages they print go to stderr, so that
+        # --json keeps stdout clean
+        stack.enter_context(contextlib.redirect_stdout(sys.stderr))
+        slave.instantiate()
         slave.setupExperiment(startTime=0.0, stopTime=stop_time)
         for name, type_, value in assign:
             r = vr(name)
@@ -690,6 +681,7 @@ def simulate(logic, fmu=None, speed=5.0, stop_time=None, step=STEP, foils=None, 
                 slave.freeInstance()
             except Exception:
                 pass
+        stack.close()
         shutil.rmtree(tmp, ignore_errors=True)
     data = np.array(rows, dtype=float).reshape(len(rows), len(outs))
     series = {"time": np.array(times)}

@@ -12,8 +12,9 @@ and, for a turning circle, the advance and tactical diameter marked and
 annotated (for a zigzag, the rudder reversals). Right: heading change psi_r,
 rudder angle, roll, heave and speed against time. The marked geometry is
 computed from the CSV by tools/maneuvers.py; the annotated values come from
---json (rudder, heading and execute time too) when given, from the CSV
-otherwise. Writes --out, by default the CSV's name with .png.
+--json (rudder, heading and execute time too), else from NAME.json beside
+NAME.csv when there is one, else from the CSV. Writes --out, by default the
+CSV's name with .png; several CSVs at once give one PNG each.
 """
 
 import argparse
