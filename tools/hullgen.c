@@ -206,6 +206,29 @@ static bool addTri(Builder *B, int a, int b, int c)
     return true;
 }
 
+/* The port demihull as the exact mirror image of the starboard one (y -> -y,
+ * each triangle's order reversed to keep it counter-clockwise from outside):
+ * the same quads cut along mirrored diagonals, so that the two hulls, and so
+ * every force on them, mirror to the last bit. */
+static bool mirrorDemihull(Builder *B)
+{
+    int nv = B->nv, nt = B->nt;
+    if (2 * nv > B->capv || 2 * nt > B->capt) return false;
+    for (int i = 0; i < nv; i++) {
+        B->v[nv + i][0] = B->v[i][0];
+        B->v[nv + i][1] = -B->v[i][1];
+        B->v[nv + i][2] = B->v[i][2];
+    }
+    for (int t = 0; t < nt; t++) {
+        B->t[nt + t][0] = nv + B->t[t][0];
+        B->t[nt + t][1] = nv + B->t[t][2];
+        B->t[nt + t][2] = nv + B->t[t][1];
+    }
+    B->nv = 2 * nv;
+    B->nt = 2 * nt;
+    return true;
+}
+
 /* One demihull centred on y = yc. ns stations (the last one the stem),
  * np = 2 m + 3 points per section loop. */
 static bool buildDemihull(Builder *B, const Hull *H, double yc, int n1, int n2)
@@ -388,7 +411,7 @@ int main(int argc, char **argv)
         fprintf(stderr, "fc_hullgen: out of memory\n");
         goto done;
     }
-    if (!buildDemihull(&B, &H, -0.5 * spacing, n1, n2) || !buildDemihull(&B, &H, 0.5 * spacing, n1, n2)) {
+    if (!buildDemihull(&B, &H, -0.5 * spacing, n1, n2) || !mirrorDemihull(&B)) {
         fprintf(stderr, "fc_hullgen: internal error: mesh arrays too small\n");
         goto done;
     }
