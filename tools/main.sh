@@ -144,7 +144,7 @@ fi
 # results/turning-circle-FnX.{csv,json,png}, results/zigzag-20-20.{csv,json,png},
 # results/maneuvers.{csv,json} (the table's metrics, all runs), the table on
 # stdout. A master without the scenarios is noted and skipped.
-MAN_FN=(0.1 0.2 0.3 0.45 0.6 0.85)
+MAN_FN=(0.1 0.2 0.3 0.4 0.5 0.6 0.7 0.85)
 MAN=()  # name | kind | foilcat arguments
 for fn in "${MAN_FN[@]}"; do
   u="$(awk -v fn="$fn" 'BEGIN { printf "%.4f", fn * sqrt(9.81 * 13.45) }')"
