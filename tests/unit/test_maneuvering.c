@@ -121,6 +121,34 @@ int main(void)
     CHECK_NEAR(&c, port.nu[5], -stbd.nu[5], 0.01 * fabs(port.nu[5]), "mirror: yaw rate");
     CHECK_NEAR(&c, port.speed, stbd.speed, 0.01 * port.speed, "mirror: speed");
 
+    /* the heading autopilot (H 30) brings the bow to its set point, and the
+     * rudder never moves faster than its rate limit (30 deg/s) */
+    {
+        fc_ModelDef d = fc_DefaultModelDef();
+        d.rudderAutopilot = true;
+        d.initialSpeed = 5.0;
+        fc_Inputs in = fc_DefaultInputs();
+        in.speedTarget = 5.0;
+        in.headingTarget = 30 * DEG;
+        fc_Model *ap = fc_ModelCreate(&cfg, hull, &d, &in, 0.0, err, sizeof err);
+        CHECK_TRUE(&c, ap != NULL, "%s", err);
+        fc_Outputs oa;
+        fc_ModelOutputs(ap, &oa); /* the rudder starts at its saturated command */
+        double prev = oa.rudder, fastest = 0.0;
+        for (int i = 1; i <= 1200; i++) {
+            fc_ModelAdvance(ap, i * 0.05);
+            fc_ModelOutputs(ap, &oa);
+            fastest = fmax(fastest, fabs(oa.rudder - prev) / 0.05);
+            prev = oa.rudder;
+        }
+        printf("autopilot to 30 deg: heading %.3f deg after 60 s, rudder %.3f deg, fastest rudder %.2f deg/s\n",
+               oa.eta[5] / DEG, oa.rudder / DEG, fastest / DEG);
+        CHECK_NEAR(&c, oa.eta[5] / DEG, 30.0, 0.5, "the autopilot holds the set heading");
+        CHECK_TRUE(&c, fastest <= 30 * DEG * 1.0001, "rudder rate within 30 deg/s (%g deg/s)", fastest / DEG);
+        CHECK_TRUE(&c, fastest > 20 * DEG, "the rudder did move fast at the start (%g deg/s)", fastest / DEG);
+        fc_ModelDestroy(ap);
+    }
+
     /* a flying hull stops contributing (H 22) */
     double eta[6] = {0, 0, 2, 0, 0, 0}, nu[6] = {5, 0.3, 0, 0, 0, 0.1};
     fc_Kinematics k = {eta, nu, fc_RotationEB(0, 0, 0), 0};
