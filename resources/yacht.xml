@@ -212,6 +212,45 @@
     </section>
   </rudder>
 
+  <!-- Main foils, one per hull near G, on the inboard side (data.md
+       estimates), and T-foils at the rudder tips (data.md estimates): strips
+       of the lifting-surface model. The port foil is given; the starboard
+       one mirrors it. Table 2 of the paper gives the L-foil tip (chord 0.2 m,
+       span 1.6 m) and the V-foil (chord 0.37 m, span 2.4 m). -->
+  <foils>
+    <x unit="m">6.5</x>                        <!-- estimate (data.md): near G -->
+    <y unit="m">3.449</y>                      <!-- the inboard side: half spacing less half the waterline beam -->
+    <rootZ unit="m">-0.1</rootZ>               <!-- estimate: where the shaft leaves the inboard bilge -->
+    <!-- estimate: the lifting parts' section angle at zero rake. H 31 is
+         proportional only, so the rake that carries the boat comes with a
+         ride-height offset of (angle / K_f); 3 deg lets the L-foils fly at
+         10 m/s within 5 cm of the set point while 3 + 12 deg of rake stays
+         at the stall angle for the take-off. -->
+    <incidence unit="deg">3</incidence>
+    <L>
+      <shaftLength unit="m">1.5</shaftLength>  <!-- estimate (data.md): 1.5 m below the hull -->
+      <shaftChord unit="m">0.2</shaftChord>    <!-- estimate (data.md) -->
+      <tipSpan unit="m">1.6</tipSpan>          <!-- Table 2 -->
+      <tipChord unit="m">0.2</tipChord>        <!-- Table 2 -->
+    </L>
+    <V>
+      <span unit="m">2.4</span>                <!-- Table 2 -->
+      <chord unit="m">0.37</chord>             <!-- Table 2 -->
+      <dihedral unit="deg">45</dihedral>       <!-- estimate (data.md) -->
+    </V>
+    <tfoil>
+      <span unit="m">0.9</span>                <!-- estimate (data.md) -->
+      <chord unit="m">0.15</chord>             <!-- estimate (data.md) -->
+    </tfoil>
+    <strips unit="1">8</strips>
+    <section>
+      <liftSlope unit="1/deg">0.108</liftSlope> <!-- NACA 0012 measured (data.md), as the paper's symmetric NACA profiles -->
+      <stallAngle unit="deg">15</stallAngle>    <!-- NACA 0012 at Re 1e6 -->
+      <cd0 unit="1">0.0065</cd0>                 <!-- NACA 0012 at 0 deg, Re 1e6 -->
+      <oswald unit="1">0.9</oswald>              <!-- estimate -->
+    </section>
+  </foils>
+
   <propulsion>
     <!-- estimate: prescribed-speed mode returns u to its set point with this
          time constant after a disturbance (1 s, a stiff but smooth hold) -->

@@ -109,6 +109,24 @@ static const Leaf SCHEMA[] = {
     NUM("rudder/section/stallAngle", "rad", 0.01, 1.0, rudder.section.stallAngle),
     NUM("rudder/section/cd0", "1", 0.0, 1.0, rudder.section.cd0),
     NUM("rudder/section/oswald", "1", 0.1, 1.0, rudder.section.oswald),
+    NUM("foils/x", "m", -100.0, 100.0, foil.x),
+    NUM("foils/y", "m", 0.0, 100.0, foil.y),
+    NUM("foils/rootZ", "m", -10.0, 10.0, foil.rootZ),
+    NUM("foils/L/shaftLength", "m", 0.01, 10.0, foil.shaftLength),
+    NUM("foils/L/shaftChord", "m", 0.01, 10.0, foil.shaftChord),
+    NUM("foils/L/tipSpan", "m", 0.01, 10.0, foil.tipSpan),
+    NUM("foils/L/tipChord", "m", 0.01, 10.0, foil.tipChord),
+    NUM("foils/V/span", "m", 0.01, 10.0, foil.vSpan),
+    NUM("foils/V/chord", "m", 0.01, 10.0, foil.vChord),
+    NUM("foils/V/dihedral", "rad", 0.0, 1.5, foil.vDihedral),
+    NUM("foils/incidence", "rad", -0.3, 0.3, foil.incidence),
+    NUM("foils/tfoil/span", "m", 0.01, 10.0, foil.tfoilSpan),
+    NUM("foils/tfoil/chord", "m", 0.01, 10.0, foil.tfoilChord),
+    NUM("foils/strips", "1", 1.0, 200.0, foil.stripsValue),
+    NUM("foils/section/liftSlope", "1/rad", 0.1, 10.0, foil.section.liftSlope),
+    NUM("foils/section/stallAngle", "rad", 0.01, 1.0, foil.section.stallAngle),
+    NUM("foils/section/cd0", "1", 0.0, 1.0, foil.section.cd0),
+    NUM("foils/section/oswald", "1", 0.1, 1.0, foil.section.oswald),
 };
 #define NLEAF (sizeof SCHEMA / sizeof SCHEMA[0])
 
@@ -396,8 +414,10 @@ fc_Status fc_ConfigLoad(const char *path, fc_Config *out, char *err, size_t errS
             hf->resistanceCT[i] /= 0.5 * hf->modelWaterDensity * hf->modelWettedSurface * U * U;
         }
         cfg->rudder.strips = (int)cfg->rudder.stripsValue;
-        if ((double)cfg->rudder.strips != cfg->rudder.stripsValue) {
-            fc_SetError(err, errSize, "%s: <rudder/strips> must be a whole number", path);
+        cfg->foil.strips = (int)cfg->foil.stripsValue;
+        if ((double)cfg->rudder.strips != cfg->rudder.stripsValue ||
+            (double)cfg->foil.strips != cfg->foil.stripsValue) {
+            fc_SetError(err, errSize, "%s: <rudder/strips> and <foils/strips> must be whole numbers", path);
             goto done;
         }
     }

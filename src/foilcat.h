@@ -164,6 +164,21 @@ typedef struct {
     double oswald;      /* span efficiency e of C_D = C_D0 + C_L^2 / (pi e AR) [-] */
 } fc_Section;
 
+/* The main foils (the port one; the starboard one mirrors it), and the
+ * T-foils at the rudder tips (model.md 3.5). */
+typedef struct {
+    double x, y, rootZ;        /* quarter chord where the foil leaves the hull, yacht frame [m] */
+    double shaftLength, shaftChord; /* L-foil: vertical shaft [m] */
+    double tipSpan, tipChord;  /* L-foil: horizontal tip, pointing inboard [m] */
+    double vSpan, vChord;      /* V-foil: one inclined surface pointing inboard [m] */
+    double vDihedral;          /* V-foil angle below the horizontal [rad] */
+    double tfoilSpan, tfoilChord; /* T-foil at each rudder tip, centred on it [m] */
+    double incidence;          /* main foils' lifting parts: section angle at zero rake [rad] */
+    int strips;
+    double stripsValue;
+    fc_Section section;
+} fc_FoilConfig;
+
 /* One rudder blade (the port one; the starboard one mirrors it). */
 typedef struct {
     double x, y, rootZ;  /* quarter chord at the root, yacht frame [m] */
@@ -190,6 +205,7 @@ typedef struct {
     fc_PDGains heading, rideHeight, pitch; /* (H 30), (H 31), (H 32) */
     fc_HullForcesConfig hullForces;
     fc_RudderConfig rudder;
+    fc_FoilConfig foil;
     double speedTimeConstant; /* prescribed-speed propulsion [s] */
 } fc_Config;
 

@@ -49,4 +49,10 @@ double fc_FreeSurfaceFactor(double h, double c, double U, double g);
 fc_Wrench fc_SurfaceWrench(const fc_Surface *s, double angle, const fc_Kinematics *k, const fc_Waves *waves,
                            const fc_Environment *env, double *wet);
 
+/* The model's surfaces (for tests): which 0 the rudders, 1 the T-foils,
+ * 2 the main foils (L: shaft, tip, shaft, tip; V: two surfaces), starboard
+ * first. */
+typedef struct fc_Model fc_Model;
+const fc_Surface *fc_ModelSurfaces(const fc_Model *m, int which, int *count);
+
 #endif

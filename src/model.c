@@ -22,6 +22,9 @@ struct fc_Model {
     double wettedRest;      /* S_w0 [m^2] */
     double wettedRestHull[2]; /* S_w0 of the starboard and port demihulls [m^2] */
     fc_Surface rudder[2];   /* starboard, port */
+    fc_Surface tfoil[2];    /* at the rudder tips, when foils are fitted */
+    fc_Surface foil[4];     /* L: shafts and tips; V: the two surfaces */
+    int nfoil;
     fc_ModelDef def;
     fc_Inputs in;
     fc_ControllerSwitches sw;
@@ -58,7 +61,7 @@ fc_ModelDef fc_DefaultModelDef(void)
 fc_Inputs fc_DefaultInputs(void)
 {
     fc_Inputs in = {0};
-    in.rideHeightTarget = 0.8;
+    in.rideHeightTarget = 2.35; /* G 0.44 m above rest: the hull clear of the water */
     in.speedTarget = 5.0;
     return in;
 }
@@ -140,6 +143,17 @@ static int evaluate(const fc_Model *m, double t, const double *y, double *ydot, 
     for (int j = 0; j < 2; j++) {
         fc_Wrench r = fc_SurfaceWrench(&m->rudder[j], act[FC_ACT_RUDDER], &k, &m->waves, &m->cfg.env, NULL);
         fc_WrenchAdd(&w[FC_WRENCH_RUDDERS], &r);
+        if (m->nfoil > 0) { /* T-rudders (H 25) */
+            fc_Wrench tf = fc_SurfaceWrench(&m->tfoil[j], act[FC_ACT_TFOIL], &k, &m->waves, &m->cfg.env, NULL);
+            fc_WrenchAdd(&w[FC_WRENCH_RUDDERS], &tf);
+        }
+    }
+    for (int j = 0; j < m->nfoil; j++) {
+        /* the rake turns the lifting parts; an L-foil's vertical shaft keeps its angle */
+        double angle = m->foil[j].axis[2] != 0.0 && m->def.foils == FC_FOILS_L ? 0.0
+                                                                              : m->cfg.foil.incidence + act[FC_ACT_RAKE];
+        fc_Wrench f = fc_SurfaceWrench(&m->foil[j], angle, &k, &m->waves, &m->cfg.env, NULL);
+        fc_WrenchAdd(&w[FC_WRENCH_FOILS], &f);
     }
     w[FC_WRENCH_DAMPING] = fc_DampingWrench(m->b1, m->cfg.damping.quadratic,
                                       m->cfg.damping.wettedWeighting ? swRatio : 1.0, &k);
@@ -192,11 +206,59 @@ static int rhsCallback(double t, const double *y, double *ydot, void *user)
     return code; /* > 0: recoverable, an adaptive solver retries with a smaller step */
 }
 
+/* The foils of def.foils in body coordinates (j = 0 starboard, 1 port; y
+ * mirrors). Conventions of liftingsurface.h: `axis` is the turning axis and
+ * the sign of the angle of attack, lift = axis x (motion direction):
+ * - L-foil shaft: vertical, span and axis down, like a rudder: a side force
+ *   against drift;
+ * - L-foil tip: horizontal at the shaft's foot, pointing inboard, axis -y:
+ *   a positive rake raises the leading edge and the lift;
+ * - V-foil: from the root down and inboard at the dihedral, axis along the
+ *   port span (against the starboard one), so the lift points up and inboard;
+ *   the rake turns its section about its span;
+ * - T-foil: horizontal at each rudder tip, centred on it, axis -y. */
+static void buildFoils(fc_Model *m)
+{
+    const fc_FoilConfig *f = &m->cfg.foil;
+    const double *g = m->mp.cg;
+    m->nfoil = 0;
+    if (m->def.foils == FC_FOILS_NONE) return;
+    for (int j = 0; j < 2; j++) {
+        const double side = j ? 1.0 : -1.0; /* port +y, starboard -y */
+        const double root[3] = {f->x - g[0], side * f->y - g[1], f->rootZ - g[2]};
+        if (m->def.foils == FC_FOILS_L) {
+            m->foil[m->nfoil++] = (fc_Surface){{root[0], root[1], root[2]}, {0, 0, -1}, {0, 0, -1}, {1, 0, 0},
+                                               f->shaftLength, f->shaftChord, f->strips, f->section};
+            m->foil[m->nfoil++] = (fc_Surface){{root[0], root[1], root[2] - f->shaftLength}, {0, -side, 0},
+                                               {0, -1, 0}, {1, 0, 0}, f->tipSpan, f->tipChord, f->strips,
+                                               f->section};
+        } else {
+            const double cg = cos(f->vDihedral), sg = sin(f->vDihedral);
+            const double span[3] = {0, -side * cg, -sg};
+            m->foil[m->nfoil++] = (fc_Surface){{root[0], root[1], root[2]}, {span[0], span[1], span[2]},
+                                               {0, -side * side * cg, -side * sg}, {1, 0, 0}, f->vSpan, f->vChord,
+                                               f->strips, f->section};
+        }
+        const fc_RudderConfig *rc = &m->cfg.rudder;
+        const double tip[3] = {rc->x - g[0], side * rc->y - g[1], rc->rootZ - rc->span - g[2]};
+        m->tfoil[j] = (fc_Surface){{tip[0], tip[1] + 0.5 * f->tfoilSpan, tip[2]}, {0, -1, 0}, {0, -1, 0},
+                                   {1, 0, 0}, f->tfoilSpan, f->tfoilChord, f->strips, f->section};
+    }
+}
+
+const fc_Surface *fc_ModelSurfaces(const fc_Model *m, int which, int *count)
+{
+    switch (which) {
+    case 0: *count = 2; return m->rudder;
+    case 1: *count = m->nfoil > 0 ? 2 : 0; return m->tfoil;
+    default: *count = m->nfoil; return m->foil;
+    }
+}
+
 static bool checkDef(const fc_ModelDef *d, char *err, size_t errSize)
 {
-    if (d->foils != FC_FOILS_NONE) {
-        fc_SetError(err, errSize, "foils = %d: L- and V-foils are not modelled in this release; use 0 (rudders only)",
-                    d->foils);
+    if (d->foils < FC_FOILS_NONE || d->foils > FC_FOILS_V) {
+        fc_SetError(err, errSize, "foils = %d is not one of 0 none, 1 L-foils, 2 V-foils", d->foils);
         return false;
     }
     if (d->hydrostatics != FC_HYDROSTATICS_LINEAR && d->hydrostatics != FC_HYDROSTATICS_NONLINEAR) {
@@ -308,6 +370,7 @@ fc_Model *fc_ModelCreate(const fc_Config *cfg, const fc_Hull *hull, const fc_Mod
                           {0.0, 0.0, -1.0}, {0.0, 0.0, -1.0}, {1.0, 0.0, 0.0}, rc->span, rc->chord, rc->strips,
                           rc->section};
     }
+    buildFoils(m);
     /* G's elevation at static equilibrium: from the mesh, or (no mesh) its
      * height above the configured waterline */
     m->zEq = hull ? hull->zEq : m->mp.cg[2];
