@@ -18,7 +18,10 @@ THRESHOLDS (units of x and xdot, roll in deg and deg/s):
    and half the range of xdot below `xdot_tol`: "stable focus" (a point).
 3. Split the window in three equal thirds of time; A1 and A3 are half the
    max-min range of x over the first and the last third.
-   - A3 below `x_tol` (the oscillation has died out to a point): "stable focus";
+   - A3 below `x_tol` and the half range of xdot over the last third below
+     `xdot_tol` (the oscillation has died out to a point): "stable focus"
+     (a tiny oscillation that keeps its rate, say 0.01 deg at 1 Hz, is not
+     a point: it goes on to the ratio test);
    - A3 / A1 < `decay_ratio` (0.8): "stable focus" (decaying);
    - A3 / A1 > `growth_ratio` (1.25): "unstable" (growing);
    - otherwise "stable limit cycle".
@@ -105,7 +108,7 @@ def classify(t, x, xdot, **thresholds):
     a1, a3 = half_range(x[first]), half_range(x[last])
     ratio = a3 / a1 if a1 > 0.0 else math.inf
     info.update(amp_first=a1, amp_last=a3, ratio=ratio)
-    if a3 < p["x_tol"]:
+    if a3 < p["x_tol"] and half_range(xdot[last]) < p["xdot_tol"]:
         return _result(STABLE_FOCUS, "oscillation died out to a point", **info)
     if ratio < p["decay_ratio"]:
         return _result(STABLE_FOCUS, "decaying oscillation", **info)

@@ -115,3 +115,12 @@ def test_finite_difference_rate():
     x, xd = sine(1.0)
     rate = pp.finite_difference_rate(T, x)
     assert np.max(np.abs(rate[1:-1] - xd[1:-1])) < 0.01 * np.max(np.abs(xd))
+
+
+def test_tiny_sustained_fast_oscillation_is_a_limit_cycle():
+    # 0.01 deg at 1.3 Hz: the angle is within the point tolerance, its rate
+    # (0.08 deg/s) is not, and the amplitude does not decay
+    w = 2.0 * math.pi * 1.3
+    x = 0.03 + 0.01 * np.sin(w * T)
+    r = pp.classify(T, x, 0.01 * w * np.cos(w * T))
+    assert r["classification"] == pp.LIMIT_CYCLE

@@ -1,0 +1,150 @@
+"""tools/studies.py --quick, each study into a temporary folder: the files
+appear, the tables parse, the bare-hull parts are complete and sensible; the
+foil parts are checked when the FMU accepts the foils and skipped, with the
+FMU's reason, when it refuses them."""
+
+import csv
+import math
+import pathlib
+import subprocess
+import sys
+
+import pytest
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+SCRIPT = ROOT / "tools" / "studies.py"
+sys.path.insert(0, str(ROOT / "tools"))
+import phaseplane as pp  # noqa: E402
+import studies as st  # noqa: E402
+
+FILES = {
+    "turning": ["turning.csv", "turning.txt", "turning-diameters.png", "turning-elevation.png",
+                "turning-roll.png"],
+    "phase": ["phase.csv", "phase.txt", "phase-roll.png"],
+    "zigzag": ["zigzag.csv", "zigzag.txt", "zigzag-timeseries.png", "zigzag-heave-phase.png"],
+    "trudder": ["trudder.csv", "trudder.txt", "trudder-fit.csv", "trudder-fit.txt",
+                "trudder-pitch.png"],
+}
+
+
+def run_study(study, out, fmu_path, master_path):
+    cmd = [sys.executable, str(SCRIPT), study, "--quick", "--out", str(out), "--fmu", fmu_path,
+           "--master", master_path]
+    r = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
+    assert r.returncode == 0, f"{' '.join(cmd)}\nstdout: {r.stdout}\nstderr: {r.stderr}"
+    return r
+
+
+@pytest.fixture(scope="module", params=list(FILES))
+def study(request, tmp_path_factory, fmu_path, master_path):
+    name = request.param
+    out = tmp_path_factory.mktemp(name)
+    r = run_study(name, out, fmu_path, master_path)
+    return name, out, r.stdout
+
+
+def rows_of(out, stem):
+    with open(out / f"{stem}.csv", newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def num(s):
+    return float(s)  # "nan" parses too
+
+
+def skip_refused(rows, stdout):
+    """Skip (after the bare-hull checks) when foil cases were refused, with
+    the FMU's message; return the foil rows that ran."""
+    refused = [r for r in rows if r["status"] == st.REFUSED]
+    for r in refused:
+        assert f"skipped" in stdout and r.get("note", r.get("reason", "")), r
+    if refused:
+        pytest.skip(f"{len(refused)} foil case(s) refused by the FMU: "
+                    f"{refused[0].get('note') or refused[0].get('reason')}")
+
+
+def test_files_and_tables(study):
+    name, out, stdout = study
+    for f in FILES[name]:
+        p = out / f
+        assert p.is_file() and p.stat().st_size > 0, f
+        if f.endswith(".png"):
+            assert p.read_bytes()[:4] == b"\x89PNG", f
+    for stem in [f[:-4] for f in FILES[name] if f.endswith(".csv")]:
+        rows = rows_of(out, stem)
+        assert rows, stem
+        text = (out / f"{stem}.txt").read_text()
+        table = [ln for ln in text.splitlines() if ln.startswith("| ")]
+        assert len(table) == len(rows) + 1, stem  # header + one line per row
+        assert text in stdout
+    for r in rows_of(out, name):
+        assert r["status"] in (st.OK, st.REFUSED, st.FAILED), r
+        if r["status"] != st.OK:
+            assert r.get("note") or r.get("reason"), r
+
+
+def test_bare_hull(study):
+    name, out, _ = study
+    rows = rows_of(out, name)
+    if name == "turning":
+        bare = [r for r in rows if r["config"] == "bare"]
+        assert [num(r["Fn"]) for r in bare] == list(st.FN_QUICK)
+        for r in bare:
+            assert r["status"] == st.OK, r
+            assert num(r["U0"]) == pytest.approx(num(r["Fn"]) * math.sqrt(9.81 * 13.45), rel=1e-4)
+            assert 1.0 < num(r["advance_L"]) < 4.5
+            assert 1.0 < num(r["tactical_diameter_L"]) < 5.0
+            assert abs(num(r["roll_mean"])) < st.ROLL_LIMIT
+            # the bare hull never flies
+            assert abs(num(r["elevation"])) < st.T_DRAFT and r["foiling"] == "false"
+    elif name == "phase":
+        for r in (r for r in rows if r["config"] == "bare"):
+            assert r["status"] == st.OK, r
+            assert r["classification"] in pp.CLASSES, r
+    elif name == "zigzag":
+        bare = next(r for r in rows if r["config"] == "bare")
+        assert bare["status"] == st.OK, bare
+        assert math.isfinite(num(bare["first_overshoot"]))
+        assert math.isfinite(num(bare["second_overshoot"]))
+        assert num(bare["paper_first_overshoot"]) == 0.5
+    elif name == "trudder":
+        # no bare-hull case: the tow test is an L-foil test (T-foils on the rudders)
+        assert {num(r["tfoil_deg"]) for r in rows} == set(st.TOW_ANGLES)
+        assert sorted({num(r["U"]) for r in rows}) == list(st.TOW_SPEEDS_QUICK)
+
+
+def test_foils(study):
+    name, out, stdout = study
+    rows = rows_of(out, name)
+    if name == "trudder":
+        skip_refused(rows, stdout)
+        ok = [r for r in rows if r["status"] == st.OK]
+        assert ok
+        for r in ok:
+            assert num(r["tfoil_applied_deg"]) == pytest.approx(num(r["tfoil_deg"]), abs=1e-6)
+        fits = rows_of(out, "trudder-fit")
+        assert [num(f["tfoil_deg"]) for f in fits] == list(st.TOW_ANGLES)
+        return
+    foil = [r for r in rows if r["config"] != "bare"]
+    assert foil
+    skip_refused(foil, stdout)
+    for r in foil:
+        if r["status"] == st.FAILED:
+            continue  # a capsize is a result: unstable in the phase table
+        if name == "turning":
+            assert math.isfinite(num(r["advance_L"])), r
+        elif name == "phase":
+            assert r["classification"] in pp.CLASSES, r
+        elif name == "zigzag":
+            assert math.isfinite(num(r["first_overshoot"])), r
+    if name == "phase":
+        for r in foil:
+            if r["status"] == st.FAILED:
+                assert r["classification"] == pp.UNSTABLE
+
+
+def test_failure_kinds():
+    assert st.classify_failure("fmi2ExitInitializationMode returned fmi2Error at t=0: cannot "
+                               "build the model: foils = 1: ... not modelled") == st.REFUSED
+    assert st.classify_failure("--set foo=1: unknown variable 'foo'") == st.REFUSED
+    assert st.classify_failure("fmi2DoStep returned fmi2Discard at t=41.2 (h=0.05)") == st.FAILED
