@@ -933,7 +933,7 @@ typedef struct {
 
 #define SNAPSHOT_MAGIC 0x46435331u /* "FCS1" in memory */
 #define SERIAL_MAGIC "FOILCAT-FMUSTATE"
-#define SERIAL_VERSION 1u
+#define SERIAL_VERSION 2u
 
 static void takeSnapshot(Instance *I, Snapshot *s)
 {

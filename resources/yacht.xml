@@ -137,6 +137,10 @@
     <rideHeight>
       <gain unit="rad/m">2</gain>
       <derivativeTime unit="s">2.5e-4</derivativeTime>
+      <!-- [ext] estimate: the set point (H 31) sees ramps to autopilot.rideHeight
+           at 0.05 m/s, a take-off in about 9 s: with the rake's 10 deg/s a step
+           of 0.44 m saturates the rake and leaves the boat porpoising -->
+      <setPointRate unit="m/s">0.05</setPointRate>
     </rideHeight>
     <pitch>
       <gain unit="rad/rad">4</gain>
@@ -223,10 +227,9 @@
     <rootZ unit="m">-0.1</rootZ>               <!-- estimate: where the shaft leaves the inboard bilge -->
     <!-- estimate: the lifting parts' section angle at zero rake. H 31 is
          proportional only, so the rake that carries the boat comes with a
-         ride-height offset of (angle / K_f); 3 deg lets the L-foils fly at
-         10 m/s within 5 cm of the set point while 3 + 12 deg of rake stays
-         at the stall angle for the take-off. -->
-    <incidence unit="deg">3</incidence>
+         ride-height offset of (rake / K_f); 4 deg lets the L-foils fly at
+         10 m/s about 4 cm under the set point. -->
+    <incidence unit="deg">4</incidence>
     <L>
       <shaftLength unit="m">1.5</shaftLength>  <!-- estimate (data.md): 1.5 m below the hull -->
       <shaftChord unit="m">0.2</shaftChord>    <!-- estimate (data.md) -->

@@ -82,6 +82,7 @@ static const Leaf SCHEMA[] = {
     GAINS("heading", "rad/rad", heading),
     GAINS("rideHeight", "rad/m", rideHeight),
     GAINS("pitch", "rad/rad", pitch),
+    NUM("controllers/rideHeight/setPointRate", "m/s", 1e-4, 100.0, rideHeightRate),
     NUM("propulsion/speedTimeConstant", "s", 1e-3, 1000.0, speedTimeConstant),
     NUM("hullForces/referenceX", "m", -100.0, 100.0, hullForces.refX),
     NUM("hullForces/referenceZ", "m", -10.0, 10.0, hullForces.refZ),

@@ -141,8 +141,13 @@ typedef struct {
 } fc_ControllerSwitches;
 
 void fc_ActuatorCommands(const fc_Config *cfg, const fc_ControllerSwitches *sw, const fc_Inputs *in,
-                         const double eta[6], const double nu[6], const fc_Mat3 *R,
+                         const double eta[6], const double nu[6], const fc_Mat3 *R, double rideHeightSetPoint,
                          double command[FC_ACT_COUNT]);
+
+/* Rate of the ride-height set point that (H 31) sees towards the input
+ * autopilot.rideHeight [m/s]: the same smooth rate limit as the actuators,
+ * with the configuration's rate and a 1 s time constant. */
+double fc_RideHeightSetPointRate(const fc_Config *cfg, double target, double current);
 
 /* Rate of an applied angle a towards a saturated command c (smooth rate
  * limiter of fc_Actuator). */

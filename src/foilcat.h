@@ -203,6 +203,8 @@ typedef struct {
     fc_Damping damping;
     fc_Actuator actuator[FC_ACT_COUNT];
     fc_PDGains heading, rideHeight, pitch; /* (H 30), (H 31), (H 32) */
+    double rideHeightRate; /* [ext] the ride-height set point seen by (H 31) follows autopilot.rideHeight
+                              at most this fast [m/s] (a take-off ramp) */
     fc_HullForcesConfig hullForces;
     fc_RudderConfig rudder;
     fc_FoilConfig foil;
@@ -356,7 +358,8 @@ void fc_ModelOutputs(const fc_Model *model, fc_Outputs *out);
 
 /* ----------------------------------------------------- state snapshots */
 
-#define FC_NSTATE 16 /* eta (6), nu (6), applied rudder, rake, T-foil, wing */
+#define FC_NSTATE 17 /* eta (6), nu (6), applied rudder, rake, T-foil, wing, ride-height set point */
+#define FC_STATE_RIDEHEIGHT 16
 
 /* Everything that evolves during a run: plain data, no pointers. */
 typedef struct {

@@ -187,9 +187,10 @@ static int evaluate(const fc_Model *m, double t, const double *y, double *ydot, 
         ydot[2] = vE[2];
         fc_RigidBodyAcceleration(&m->rb, nu, total, ydot + 6);
         double command[FC_ACT_COUNT];
-        fc_ActuatorCommands(&m->cfg, &m->sw, &m->in, eta, nu, &k.R, command);
+        fc_ActuatorCommands(&m->cfg, &m->sw, &m->in, eta, nu, &k.R, y[FC_STATE_RIDEHEIGHT], command);
         for (int i = 0; i < FC_ACT_COUNT; i++)
             ydot[12 + i] = fc_ActuatorRate(&m->cfg.actuator[i], command[i], act[i]);
+        ydot[FC_STATE_RIDEHEIGHT] = fc_RideHeightSetPointRate(&m->cfg, m->in.rideHeightTarget, y[FC_STATE_RIDEHEIGHT]);
         for (int i = 0; i < FC_NSTATE; i++)
             if (!isfinite(ydot[i])) return FAIL_NONFINITE;
     }
@@ -387,10 +388,12 @@ fc_Model *fc_ModelCreate(const fc_Config *cfg, const fc_Hull *hull, const fc_Mod
     y[4] = m->cfg.linear.equilibriumPitch + def->initialPitch;
     y[5] = def->initialHeading;
     y[6] = def->initialSpeed;
-    /* actuators start at their commands: no start-up transient */
+    /* the ride-height set point starts where G is, and ramps to the input;
+     * the actuators start at their commands: no start-up transient */
+    y[FC_STATE_RIDEHEIGHT] = y[2];
     fc_Mat3 R = fc_RotationEB(y[3], y[4], y[5]);
     double command[FC_ACT_COUNT];
-    fc_ActuatorCommands(&m->cfg, &m->sw, &m->in, y, y + 6, &R, command);
+    fc_ActuatorCommands(&m->cfg, &m->sw, &m->in, y, y + 6, &R, y[FC_STATE_RIDEHEIGHT], command);
     for (int i = 0; i < FC_ACT_COUNT; i++) y[12 + i] = command[i];
 
     /* absolute tolerances: rtol times a scale per component (1 m, 1 rad, 1 m/s, 1 rad/s) x 1e-2 */
