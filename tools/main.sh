@@ -5,7 +5,8 @@
 #   tools/main.sh
 #
 # Scenarios: straight; decay in heave, roll and pitch; then the maneuvers
-# (bare-hull turning circles across speeds, a 20/20 zigzag; see below).
+# (bare-hull turning circles across speeds, a 20/20 zigzag; see below); then
+# the foil studies of tools/studies.py into results/studies/.
 # For each of the first scenarios NAME:
 # results/NAME.csv (time series), results/NAME.json (metrics, as foilcat
 # --json prints them), results/NAME.txt (the master's own metrics table),
@@ -208,6 +209,15 @@ if [ "${#man_json[@]}" -gt 0 ]; then
     fi
   done
 fi
+
+# The paper's foil studies (docs/foil-studies.md): turning circles of the bare
+# hull, L-foils and V-foils at Fn 0.1-0.85, their roll phase planes, the
+# 20/20 zigzag at 15 kn bare hull vs L-foils, the T-rudder tow test; the full
+# set (`studies.py all`, about 20 s on 2 cores), two runs at a time, into
+# results/studies/ (tables as CSV and text, PNGs, time series in runs/).
+# Configurations the FMU refuses are skipped with a note.
+echo "main: tools/studies.py all"
+"$PY" "$ROOT/tools/studies.py" all --out "$RES/studies" --jobs 2 || failed+=("studies")
 
 echo "main: results in $RES"
 if [ "${#failed[@]}" -gt 0 ]; then
