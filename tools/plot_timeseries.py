@@ -12,7 +12,6 @@ drawn as an empty panel marked "not in CSV".
 """
 
 import argparse
-import csv
 import math
 import os
 import sys
@@ -23,6 +22,8 @@ matplotlib.use("Agg")  # files only, no display needed
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+from maneuvers import read_csv  # noqa: E402  (the one CSV reader of the tools)
+
 # (column, panel label, factor from the CSV's SI unit to the plotted unit)
 PANELS = [
     ("position.z", "heave z [m]", 1.0),
@@ -30,18 +31,6 @@ PANELS = [
     ("attitude.pitch", "pitch [deg]", 180.0 / math.pi),
     ("speed", "speed [m/s]", 1.0),
 ]
-
-
-def read_csv(path):
-    """Return {column name: numpy array} of a CSV with one header row."""
-    with open(path, newline="") as f:
-        rows = list(csv.reader(f))
-    if not rows:
-        raise ValueError(f"{path}: empty file")
-    header = [h.strip() for h in rows[0]]
-    body = [r for r in rows[1:] if r]
-    data = np.array([[float(x) for x in r] for r in body], dtype=float).reshape(len(body), len(header))
-    return {name: data[:, i] for i, name in enumerate(header)}
 
 
 def plot(path, outdir):
