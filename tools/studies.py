@@ -94,6 +94,15 @@ CONFIGS = {  # key: (label, foilcat arguments)
     "V": ("V-foils", ["--foils", "V"] + CONTROLLERS),
 }
 COLORS = {"bare": "tab:blue", "L": "tab:red", "V": "tab:green"}
+# Propulsion in the maneuvers: the paper prescribes the ship velocity ("surge
+# and sway are free and ship velocity is prescribed by the test"); the
+# standard turning circle of docs/maneuvers.md freezes the thrust at the
+# execute. Both are run (the master's --set applies after its own settings).
+PROPULSION = {  # key: (label, foilcat arguments)
+    "speed": ("prescribed surge speed", ["--set", "propulsion.mode=1"]),
+    "thrust": ("constant thrust", []),
+}
+STYLES = {"speed": "-", "thrust": "--"}
 NAN = math.nan
 OK, REFUSED, FAILED = "ok", "refused", "failed"
 STUDIES = ("turning", "phase", "zigzag", "trudder")
@@ -296,13 +305,14 @@ def _note_missing(ax, configs_missing):
 
 def turning_cases(fns):
     cases = []
-    for key, (_, args) in CONFIGS.items():
-        for fn in fns:
-            u = froude_speed(fn)
-            c = Case(f"turning-{key}-Fn{fn:g}", ["turning-circle"] + args +
-                     ["--rudder", f"{RUDDER_TURN:g}", "--speed", f"{u:.4f}"], key)
-            c.fn, c.u = fn, u
-            cases.append(c)
+    for prop, (_, pargs) in PROPULSION.items():
+        for key, (_, args) in CONFIGS.items():
+            for fn in fns:
+                u = froude_speed(fn)
+                c = Case(f"turning-{key}-{prop}-Fn{fn:g}", ["turning-circle"] + args +
+                         ["--rudder", f"{RUDDER_TURN:g}", "--speed", f"{u:.4f}"] + pargs, key)
+                c.fn, c.u, c.prop = fn, u, prop
+                cases.append(c)
     return cases
 
 
@@ -330,14 +340,15 @@ def study_turning(runner, outdir, quick):
     rows = []
     for c in cases:
         m = c.metrics
-        r = dict(config=c.config, Fn=c.fn, U0=c.u, status=c.status,
+        r = dict(config=c.config, propulsion=c.prop, Fn=c.fn, U0=c.u, status=c.status,
                  advance_L=_num(m, "advance_L"), tactical_diameter_L=_num(m, "tactical_diameter_L"),
                  steady_diameter_L=_num(m, "steady_diameter_L"), speed_loss=_num(m, "speed_loss"),
                  roll_mean=_num(m, "roll_mean"), roll_amplitude=_num(m, "roll_amplitude"),
                  pitch_mean=_num(m, "pitch_mean"), heave_mean=_num(m, "heave_mean"),
                  z_rest=rest.get(c.fn, NAN), elevation=NAN, foiling=None,
                  wetted_ratio=NAN, heading_change=_num(m, "heading_change"),
-                 approach_heave_range=NAN, turn_sense="", note=c.reason)
+                 approach_elevation=NAN, approach_heave_range=NAN, turn_sense="",
+                 note=c.reason)
         if c.ok:
             s = c.series()
             te = _num(m, "execute_time")
@@ -347,6 +358,7 @@ def study_turning(runner, outdir, quick):
             # a steady approach? the half range of position.z over its last 5 s
             r["approach_heave_range"] = pp.half_range(s["position.z"][(t >= te - 5.0) &
                                                                      (t <= te + 1e-9)])
+            r["approach_elevation"] = float(s["position.z"][ie]) - r["z_rest"]
             psi_r = mv.relative_heading_deg(s["attitude.yaw"], ie)
             r["turn_sense"] = "port" if psi_r[-1] > 0 else "starboard"
             win, rule = steady_slice(s, te)
@@ -362,25 +374,29 @@ def study_turning(runner, outdir, quick):
             if math.isfinite(r["elevation"]):
                 r["foiling"] = bool(r["elevation"] > T_DRAFT)
         rows.append(r)
-    columns = ["config", "Fn", "U0", "status", "advance_L", "tactical_diameter_L",
+    columns = ["config", "propulsion", "Fn", "U0", "status", "advance_L", "tactical_diameter_L",
                "steady_diameter_L", "speed_loss", "roll_mean", "roll_amplitude", "pitch_mean",
                "heave_mean", "z_rest", "elevation", "foiling", "wetted_ratio", "heading_change",
-               "turn_sense", "approach_heave_range", "note"]
+               "turn_sense", "approach_elevation", "approach_heave_range", "note"]
     specs = dict(Fn=".2f", U0=".3f", advance_L=".3f", tactical_diameter_L=".3f",
                  steady_diameter_L=".3f", speed_loss=".3f", roll_mean=".2f",
                  roll_amplitude=".3f", pitch_mean=".2f", heave_mean=".3f", z_rest=".3f",
                  elevation=".3f", wetted_ratio=".3f", heading_change=".0f",
-                 approach_heave_range=".3f")
-    notes = [f"35 deg rudder; L = {L} m, U0 = Fn sqrt(g L); lengths / L; roll and pitch in deg "
+                 approach_elevation=".3f", approach_heave_range=".3f")
+    notes = ["propulsion: speed = prescribed surge speed (the paper's test), thrust = the "
+             "thrust of the approach frozen at the execute (docs/maneuvers.md)",
+             f"35 deg rudder; L = {L} m, U0 = Fn sqrt(g L); lengths / L; roll and pitch in deg "
              "(means over the steady turn); heave_mean = mean position.z (m) in the steady turn; "
              "z_rest = the bare hull's position.z at t = 0 of the same speed; elevation = "
              f"heave_mean - z_rest; foiling when elevation > T = {T_DRAFT} m; wetted_ratio = "
              "mean wettedSurface.ratio in the steady turn; turn_sense = the side psi_r ends on "
-             "(the rudder turns to port); approach_heave_range = half the range of position.z "
+             "(the rudder turns to port); approach_elevation = position.z at the execute minus "
+             "z_rest (m: foiling before the turn when > T); approach_heave_range = half the range of position.z "
              "over the last 5 s before the execute (m; not small: the approach was not steady)."]
-    shown = ["config", "Fn", "U0", "status", "advance_L", "tactical_diameter_L",
+    shown = ["config", "propulsion", "Fn", "U0", "status", "advance_L", "tactical_diameter_L",
              "steady_diameter_L", "speed_loss", "roll_mean", "roll_amplitude", "elevation",
-             "foiling", "wetted_ratio", "turn_sense", "approach_heave_range", "note"]
+             "foiling", "wetted_ratio", "turn_sense", "approach_elevation",
+             "approach_heave_range", "note"]
     write_table(outdir, "turning", columns, rows, "turning circles (paper Figs. 6-8):", specs,
                 notes + ["(turning.csv has every column: pitch_mean, heave_mean, z_rest, "
                          "heading_change too)"], shown)
@@ -389,12 +405,19 @@ def study_turning(runner, outdir, quick):
 
 
 def _series_by_config(rows, key):
+    """{(config, propulsion): [(U0, value)]} of the rows that ran."""
     out = {}
-    for cfg in CONFIGS:
-        pts = [(r["U0"], r[key]) for r in rows if r["config"] == cfg and r["status"] == OK
-               and r[key] is not None and math.isfinite(r[key])]
-        out[cfg] = pts
+    for prop in PROPULSION:
+        for cfg in CONFIGS:
+            pts = [(r["U0"], r[key]) for r in rows if r["config"] == cfg
+                   and r.get("propulsion", prop) == prop and r["status"] == OK
+                   and r[key] is not None and math.isfinite(r[key])]
+            out[(cfg, prop)] = pts
     return out
+
+
+def _label(cfg, prop):
+    return f"{CONFIGS[cfg][0]}, {PROPULSION[prop][0]}"
 
 
 def _refused(rows):
@@ -406,19 +429,20 @@ def _refused(rows):
 def plot_turning(rows, outdir):
     plt = _plt()
     missing = _refused(rows)
-    fig, axes = plt.subplots(1, 2, figsize=(11, 4.5), sharex=True)
+    fig, axes = plt.subplots(1, 2, figsize=(12, 5), sharex=True)
     for ax, key, imo, title in ((axes[0], "advance_L", 4.5, "advance"),
                                 (axes[1], "tactical_diameter_L", 5.0, "tactical diameter")):
-        for cfg, pts in _series_by_config(rows, key).items():
+        for (cfg, prop), pts in _series_by_config(rows, key).items():
             if pts:
                 u, v = zip(*pts)
-                ax.plot(u, v, "o-", color=COLORS[cfg], label=CONFIGS[cfg][0])
+                ax.plot(u, v, marker="o", ls=STYLES[prop], color=COLORS[cfg], ms=4,
+                        label=_label(cfg, prop))
         ax.axhline(imo, color="0.5", ls="--", lw=1, label=f"IMO marker {imo:g} L")
         ax.set_xlabel("approach speed U0 (m/s)")
         ax.set_ylabel(f"{title} / L")
         ax.set_title(f"{title}, 35 deg rudder")
         ax.grid(alpha=0.3)
-        ax.legend(fontsize=8)
+        ax.legend(fontsize=7)
         _note_missing(ax, missing)
     fig.tight_layout()
     fig.savefig(pathlib.Path(outdir) / "turning-diameters.png", dpi=110)
@@ -431,11 +455,12 @@ def plot_turning(rows, outdir):
             ("roll_mean", "turning-roll.png", "mean roll in the steady turn (deg)",
              "mean roll (Fig. 8; > 0 heel to starboard)",
              [(ROLL_LIMIT, f"{ROLL_LIMIT:g} deg"), (-ROLL_LIMIT, None)])):
-        fig, ax = plt.subplots(figsize=(6.5, 4.5))
-        for cfg, pts in _series_by_config(rows, key).items():
+        fig, ax = plt.subplots(figsize=(7.5, 5))
+        for (cfg, prop), pts in _series_by_config(rows, key).items():
             if pts:
                 u, v = zip(*pts)
-                ax.plot(u, v, "o-", color=COLORS[cfg], label=CONFIGS[cfg][0])
+                ax.plot(u, v, marker="o", ls=STYLES[prop], color=COLORS[cfg], ms=4,
+                        label=_label(cfg, prop))
         for y, lab in lines:
             ax.axhline(y, color="k", ls="--", lw=1, label=lab)
         ax.set_xlabel("approach speed U0 (m/s)")
@@ -457,7 +482,8 @@ def study_phase(runner, outdir, quick):
     cases = runner.run(turning_cases(fns))
     rows, planes = [], {}
     for c in cases:
-        r = dict(config=c.config, Fn=c.fn, U0=c.u, status=c.status, classification="",
+        r = dict(config=c.config, propulsion=c.prop, Fn=c.fn, U0=c.u, status=c.status,
+                 classification="",
                  reason=c.reason, window="", amp_first=NAN, amp_last=NAN, ratio=NAN,
                  roll_mean=NAN, amp_roll=NAN, amp_rate=NAN, crossings=NAN)
         if c.status == FAILED:
@@ -479,12 +505,13 @@ def study_phase(runner, outdir, quick):
                          ratio=res["ratio"], roll_mean=res["mean_x"], amp_roll=res["amp_x"],
                          amp_rate=res["amp_xdot"], crossings=res["crossings"])
             after = t >= te - 1e-9
-            planes[(c.config, c.fn)] = (roll[after], p[after], win, np.nonzero(after)[0][0],
+            planes[(c.config, c.prop, c.fn)] = (roll[after], p[after], win, np.nonzero(after)[0][0],
                                         r["classification"])
         else:
             r.update(classification="not run", reason=c.reason)
         rows.append(r)
-    columns = ["config", "Fn", "U0", "status", "classification", "window", "roll_mean",
+    columns = ["config", "propulsion", "Fn", "U0", "status", "classification", "window",
+               "roll_mean",
                "amp_roll", "amp_rate", "amp_first", "amp_last", "ratio", "crossings", "reason"]
     specs = dict(Fn=".2f", U0=".3f", roll_mean=".3f", amp_roll=".3g", amp_rate=".3g",
                  amp_first=".3g", amp_last=".3g", ratio=".3f")
@@ -496,18 +523,21 @@ def study_phase(runner, outdir, quick):
              "during the simulation: unstable."]
     # the matrix of the paper's Table 3: configurations x speeds
     abbrev = {pp.STABLE_FOCUS: "focus", pp.LIMIT_CYCLE: "limit cycle", pp.UNSTABLE: "unstable"}
-    matrix = ["", "classification by configuration and Fn:"]
-    head = "  " + "config".ljust(10) + "".join(f"Fn {fn:<12g}" for fn in fns)
+    matrix = ["", "classification by configuration, propulsion and Fn:"]
+    head = "  " + "config".ljust(16) + "".join(f"Fn {fn:<12g}" for fn in fns)
     matrix.append(head)
-    for cfg in CONFIGS:
-        cells = []
-        for fn in fns:
-            rr = next(x for x in rows if x["config"] == cfg and x["Fn"] == fn)
-            cells.append(abbrev.get(rr["classification"], "-" if rr["status"] == REFUSED
-                                    else "n/a"))
-        matrix.append("  " + cfg.ljust(10) + "".join(f"{x:<15}" for x in cells))
+    for prop in PROPULSION:
+        for cfg in CONFIGS:
+            cells = []
+            for fn in fns:
+                rr = next(x for x in rows if x["config"] == cfg and x["propulsion"] == prop
+                          and x["Fn"] == fn)
+                cells.append(abbrev.get(rr["classification"], "-" if rr["status"] == REFUSED
+                                        else "n/a"))
+            matrix.append("  " + f"{cfg} {prop}".ljust(16) + "".join(f"{x:<15}" for x in cells))
     matrix.append("  (-: refused by the FMU, not run)")
-    shown = ["config", "Fn", "U0", "status", "classification", "roll_mean", "amp_roll",
+    shown = ["config", "propulsion", "Fn", "U0", "status", "classification", "roll_mean",
+             "amp_roll",
              "amp_rate", "ratio", "crossings", "reason"]
     write_table(outdir, "phase", columns, rows, "roll phase planes (paper Table 3):", specs,
                 notes + matrix, shown)
@@ -516,6 +546,11 @@ def study_phase(runner, outdir, quick):
 
 
 def plot_phase(planes, rows, fns, outdir, quick):
+    for prop in PROPULSION:
+        _plot_phase(planes, rows, fns, outdir, quick, prop)
+
+
+def _plot_phase(planes, rows, fns, outdir, quick, prop):
     plt = _plt()
     cols = fns if quick else PHASE_PLOT_FN
     fig, axes = plt.subplots(len(CONFIGS), len(cols), figsize=(3.2 * len(cols), 3.0 * len(CONFIGS)),
@@ -524,8 +559,8 @@ def plot_phase(planes, rows, fns, outdir, quick):
         for j, fn in enumerate(cols):
             ax = axes[i][j]
             ax.set_title(f"{CONFIGS[cfg][0]}, Fn {fn:g}", fontsize=9)
-            if (cfg, fn) in planes:
-                roll, p, win, i0, cls = planes[(cfg, fn)]
+            if (cfg, prop, fn) in planes:
+                roll, p, win, i0, cls = planes[(cfg, prop, fn)]
                 ax.plot(roll, p, color="0.7", lw=0.8, label="after the execute")
                 if win is not None:
                     a, b = win.start - i0, win.stop - i0
@@ -534,7 +569,8 @@ def plot_phase(planes, rows, fns, outdir, quick):
                 ax.text(0.03, 0.92, cls or "n/a", transform=ax.transAxes, fontsize=8,
                         bbox=dict(fc="w", ec="0.8"))
             else:
-                rr = next((x for x in rows if x["config"] == cfg and x["Fn"] == fn), None)
+                rr = next((x for x in rows if x["config"] == cfg and x["propulsion"] == prop
+                           and x["Fn"] == fn), None)
                 txt = "not run" if rr is None else (
                     f"{rr['status']}\n{rr['classification']}" if rr["status"] == FAILED
                     else "refused by the FMU")
@@ -544,8 +580,10 @@ def plot_phase(planes, rows, fns, outdir, quick):
             ax.set_ylabel("roll rate p (deg/s)", fontsize=8)
             ax.tick_params(labelsize=7)
             ax.grid(alpha=0.3)
+    fig.suptitle(f"roll phase planes after the execute, {PROPULSION[prop][0]} "
+                 "(grey: all, colour: the steady turn, dot: the end)", fontsize=10)
     fig.tight_layout()
-    fig.savefig(pathlib.Path(outdir) / "phase-roll.png", dpi=100)
+    fig.savefig(pathlib.Path(outdir) / f"phase-roll-{prop}.png", dpi=100)
     plt.close(fig)
 
 
@@ -555,16 +593,18 @@ def plot_phase(planes, rows, fns, outdir, quick):
 def study_zigzag(runner, outdir, quick):
     rud, head = ZIGZAG
     cases = []
-    for cfg in ("bare", "L"):
-        c = Case(f"zigzag-{cfg}-20-20", ["zigzag"] + CONFIGS[cfg][1] +
-                 ["--rudder", f"{rud:g}", "--heading", f"{head:g}",
-                  "--speed", f"{ZIGZAG_SPEED}"], cfg)
-        cases.append(c)
+    for prop, (_, pargs) in PROPULSION.items():
+        for cfg in ("bare", "L"):
+            c = Case(f"zigzag-{cfg}-{prop}-20-20", ["zigzag"] + CONFIGS[cfg][1] +
+                     ["--rudder", f"{rud:g}", "--heading", f"{head:g}",
+                      "--speed", f"{ZIGZAG_SPEED}"] + pargs, cfg)
+            c.prop = prop
+            cases.append(c)
     runner.run(cases)
     rows, traces = [], {}
     for c in cases:
         m = c.metrics
-        r = dict(config=c.config, U0=ZIGZAG_SPEED, status=c.status,
+        r = dict(config=c.config, propulsion=c.prop, U0=ZIGZAG_SPEED, status=c.status,
                  first_overshoot=_num(m, "first_overshoot"),
                  second_overshoot=_num(m, "second_overshoot"),
                  paper_first_overshoot=PAPER_OVERSHOOT[c.config],
@@ -582,7 +622,7 @@ def study_zigzag(runner, outdir, quick):
             dz = pp.finite_difference_rate(t, z)
             zr = z - z[ie]
             psi_r = mv.relative_heading_deg(s["attitude.yaw"], ie)
-            traces[c.config] = dict(t=t, psi=psi_r, rudder=np.degrees(s["rudder.angle"]),
+            traces[(c.config, c.prop)] = dict(t=t, psi=psi_r, rudder=np.degrees(s["rudder.angle"]),
                                     zr=zr, dz=dz, ie=ie)
             sl = slice(ie, len(t))
             r["heave_amplitude"] = pp.half_range(zr[sl])
@@ -593,14 +633,16 @@ def study_zigzag(runner, outdir, quick):
                                                **pp.HEAVE_THRESHOLDS)["classification"]
             r["note"] = ""
         rows.append(r)
-    columns = ["config", "U0", "status", "first_overshoot", "paper_first_overshoot",
+    columns = ["config", "propulsion", "U0", "status", "first_overshoot", "paper_first_overshoot",
                "second_overshoot", "initial_turning_time", "time_to_check_yaw", "period",
                "heave_amplitude", "heave_rate_amplitude", "heave_class", "wetted_ratio", "note"]
     specs = dict(U0=".3f", first_overshoot=".2f", second_overshoot=".2f",
                  paper_first_overshoot=".1f", initial_turning_time=".2f",
                  time_to_check_yaw=".2f", period=".2f", heave_amplitude=".4f",
                  heave_rate_amplitude=".4f", wetted_ratio=".3f")
-    notes = ["zigzag 20/20 at 15 kn, first execute to port; overshoots in deg, times in s; "
+    notes = ["propulsion: speed = prescribed surge speed (the paper's), thrust = constant "
+             "thrust from the execute (docs/maneuvers.md)",
+             "zigzag 20/20 at 15 kn, first execute to port; overshoots in deg, times in s; "
              "heave: z - z(t_e) (m) and the earth heave rate dz/dt by central differences of "
              "position.z (m/s), half ranges after the execute; heave_class by "
              "tools/phaseplane.py (heave tolerances 2 mm, 2 mm/s) over the whole zigzag "
@@ -613,30 +655,34 @@ def study_zigzag(runner, outdir, quick):
 
 def plot_zigzag(traces, rows, outdir):
     plt = _plt()
-    refused = [CONFIGS[r["config"]][0] for r in rows if r["status"] == REFUSED]
-    fig, ax = plt.subplots(figsize=(9, 4.5))
-    for cfg, tr in traces.items():
-        t = tr["t"] - tr["t"][tr["ie"]]
-        ax.plot(t, tr["psi"], color=COLORS[cfg], label=f"heading change, {CONFIGS[cfg][0]}")
-        ax.plot(t, tr["rudder"], color=COLORS[cfg], ls="--", lw=1,
-                label=f"rudder, {CONFIGS[cfg][0]}")
-    for y in (-ZIGZAG[1], ZIGZAG[1]):
-        ax.axhline(y, color="0.6", lw=0.8, ls=":")
-    ax.set_xlim(left=-5)
-    ax.set_xlabel("time after the execute (s)")
-    ax.set_ylabel("deg")
-    ax.set_title("zigzag 20/20 at 15 kn: heading change and rudder (Fig. 10)")
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=8)
-    _note_missing(ax, refused)
+    refused = sorted({CONFIGS[r["config"]][0] for r in rows if r["status"] == REFUSED})
+    fig, axes = plt.subplots(len(PROPULSION), 1, figsize=(9, 7), sharex=True, squeeze=False)
+    for ax, prop in zip(axes[:, 0], PROPULSION):
+        for (cfg, pr), tr in traces.items():
+            if pr != prop:
+                continue
+            t = tr["t"] - tr["t"][tr["ie"]]
+            ax.plot(t, tr["psi"], color=COLORS[cfg], label=f"heading change, {CONFIGS[cfg][0]}")
+            ax.plot(t, tr["rudder"], color=COLORS[cfg], ls="--", lw=1,
+                    label=f"rudder, {CONFIGS[cfg][0]}")
+        for y in (-ZIGZAG[1], ZIGZAG[1]):
+            ax.axhline(y, color="0.6", lw=0.8, ls=":")
+        ax.set_xlim(left=-5)
+        ax.set_ylabel("deg")
+        ax.set_title(f"zigzag 20/20 at 15 kn, {PROPULSION[prop][0]} (Fig. 10)", fontsize=10)
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7)
+        _note_missing(ax, refused)
+    axes[-1, 0].set_xlabel("time after the execute (s)")
     fig.tight_layout()
     fig.savefig(pathlib.Path(outdir) / "zigzag-timeseries.png", dpi=110)
     plt.close(fig)
 
     fig, ax = plt.subplots(figsize=(6.5, 5))
-    for cfg, tr in traces.items():
+    for (cfg, prop), tr in traces.items():
         ie = tr["ie"]
-        ax.plot(tr["zr"][ie:], tr["dz"][ie:], color=COLORS[cfg], lw=0.9, label=CONFIGS[cfg][0])
+        ax.plot(tr["zr"][ie:], tr["dz"][ie:], color=COLORS[cfg], ls=STYLES[prop], lw=0.9,
+                label=_label(cfg, prop))
         ax.plot(tr["zr"][-1], tr["dz"][-1], "o", color=COLORS[cfg], ms=4)
     ax.set_xlabel("z - z(t_e) (m)")
     ax.set_ylabel("earth heave rate dz/dt (m/s, finite differences)")

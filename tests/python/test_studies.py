@@ -20,7 +20,7 @@ import studies as st  # noqa: E402
 FILES = {
     "turning": ["turning.csv", "turning.txt", "turning-diameters.png", "turning-elevation.png",
                 "turning-roll.png"],
-    "phase": ["phase.csv", "phase.txt", "phase-roll.png"],
+    "phase": ["phase.csv", "phase.txt", "phase-roll-speed.png", "phase-roll-thrust.png"],
     "zigzag": ["zigzag.csv", "zigzag.txt", "zigzag-timeseries.png", "zigzag-heave-phase.png"],
     "trudder": ["trudder.csv", "trudder.txt", "trudder-fit.csv", "trudder-fit.txt",
                 "trudder-pitch.png"],
