@@ -88,9 +88,12 @@ def test_bare_hull(study):
     rows = rows_of(out, name)
     if name == "turning":
         bare = [r for r in rows if r["config"] == "bare"]
-        assert [num(r["Fn"]) for r in bare] == list(st.FN_QUICK)
+        assert [(r["propulsion"], num(r["Fn"])) for r in bare] == [
+            (p, fn) for p in st.PROPULSION for fn in st.FN_QUICK]
         for r in bare:
             assert r["status"] == st.OK, r
+            if r["propulsion"] == "speed":  # u is held: the speed (with drift) does not drop
+                assert num(r["speed_loss"]) < 0.01
             assert num(r["U0"]) == pytest.approx(num(r["Fn"]) * math.sqrt(9.81 * 13.45), rel=1e-4)
             assert 1.0 < num(r["advance_L"]) < 4.5
             assert 1.0 < num(r["tactical_diameter_L"]) < 5.0
@@ -102,11 +105,13 @@ def test_bare_hull(study):
             assert r["status"] == st.OK, r
             assert r["classification"] in pp.CLASSES, r
     elif name == "zigzag":
-        bare = next(r for r in rows if r["config"] == "bare")
-        assert bare["status"] == st.OK, bare
-        assert math.isfinite(num(bare["first_overshoot"]))
-        assert math.isfinite(num(bare["second_overshoot"]))
-        assert num(bare["paper_first_overshoot"]) == 0.5
+        bare = [r for r in rows if r["config"] == "bare"]
+        assert sorted(r["propulsion"] for r in bare) == sorted(st.PROPULSION)
+        for r in bare:
+            assert r["status"] == st.OK, r
+            assert math.isfinite(num(r["first_overshoot"]))
+            assert math.isfinite(num(r["second_overshoot"]))
+            assert num(r["paper_first_overshoot"]) == 0.5
     elif name == "trudder":
         # no bare-hull case: the tow test is an L-foil test (T-foils on the rudders)
         assert {num(r["tfoil_deg"]) for r in rows} == set(st.TOW_ANGLES)
