@@ -128,8 +128,18 @@
     </wing>
   </actuators>
 
-  <!-- Table 1: gains of the controllers (H 30-32) -->
+  <!-- Table 1: gains of the controllers (H 30-32); the wing trim
+       controller is an estimate (the paper gives none): the wing's angle of
+       attack 12 deg, more when slower than the target (2 deg per m/s), less
+       when heeled to leeward (1 deg per deg), within 0..20 deg. -->
   <controllers>
+    <wing>
+      <angleOfAttack unit="deg">12</angleOfAttack>
+      <speedGain unit="deg.s/m">2</speedGain>
+      <rollGain unit="rad/rad">1</rollGain>
+      <minAngleOfAttack unit="deg">0</minAngleOfAttack>
+      <maxAngleOfAttack unit="deg">20</maxAngleOfAttack>
+    </wing>
     <heading>
       <gain unit="rad/rad">4</gain>
       <derivativeTime unit="s">0.005</derivativeTime>
@@ -253,6 +263,26 @@
       <oswald unit="1">0.9</oswald>              <!-- estimate -->
     </section>
   </foils>
+
+  <!-- The wing sail (H 33-38): its force at the centre of effort, from lift
+       and drag of its angle of attack. estimate (data.md, VERIFY): AC45 wing of
+       85 m2 and 21.5 m, so AR = 21.5^2 / 85 = 5.4; a thin-aerofoil slope, stall
+       where C_L reaches about 1.9 (a flapped wing: C_L max 1.8-2.0), C_D0 0.03
+       (0.02-0.05); centre of effort at the mast, 10 m above the waterline
+       (0.42 of the span above a foot at 1 m). -->
+  <sail>
+    <x unit="m">8.0</x>
+    <y unit="m">0</y>
+    <z unit="m">10</z>
+    <area unit="m2">85</area>
+    <span unit="m">21.5</span>
+    <section>
+      <liftSlope unit="1/rad">6.2832</liftSlope>
+      <stallAngle unit="deg">24</stallAngle>
+      <cd0 unit="1">0.03</cd0>
+      <oswald unit="1">0.9</oswald>
+    </section>
+  </sail>
 
   <propulsion>
     <!-- estimate: prescribed-speed mode returns u to its set point with this

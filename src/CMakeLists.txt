@@ -17,6 +17,7 @@ add_library(foilcat_model STATIC
   model.c
   propulsion.c
   rigidbody.c
+  sail.c
   stl.c
   waves.c)
 target_include_directories(foilcat_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

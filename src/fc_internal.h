@@ -126,6 +126,30 @@ fc_Wrench fc_HullForces(const fc_Config *cfg, const double g[3], const double we
 /* The resistance table's C_T at a Froude number (for tests and reports). */
 double fc_HullResistanceCoefficient(const fc_HullForcesConfig *hf, double fn);
 
+/* ------------------------------------------------------------- wind, sail */
+
+/* True wind speed at height z [m] from TWS at 10 m (log law, H 34-37) [m/s]. */
+double fc_TrueWindSpeed(double U10, double z);
+
+typedef struct {
+    double v[3];  /* air velocity relative to the centre of effort, in B [m/s] */
+    double speed; /* |v| [m/s] */
+    double angle; /* the angle it comes from, from the bow, positive from port [rad] */
+} fc_ApparentWind;
+
+/* Apparent wind at the centre of effort ce (B) (H 33); U10 and `from` as the
+ * inputs wind.speed and wind.direction. */
+fc_ApparentWind fc_ApparentWindAt(const double ce[3], const fc_Kinematics *k, double U10, double from);
+
+/* Wing sail wrench at wing angle wingAngle (H 38); alpha receives the wing's
+ * angle of attack if not NULL. */
+fc_Wrench fc_SailWrench(const fc_SailConfig *s, const double ce[3], double wingAngle, const fc_ApparentWind *aw,
+                        double rhoAir, double *alpha);
+
+/* The wing trim controller's wing angle (model.md 3.6), before the actuator
+ * limits [rad]. */
+double fc_WingCommand(const fc_WingControl *wc, const fc_ApparentWind *aw, double u, double uTarget, double phi);
+
 /* Prescribed surge speed (model.md 3.7): the thrust along x_B [N] that holds
  * u at uTarget, relaxing to it with timeConstant [s]; xOthers is the surge
  * force of every other wrench. */

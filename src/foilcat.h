@@ -179,6 +179,25 @@ typedef struct {
     fc_Section section;
 } fc_FoilConfig;
 
+/* The wing sail (H 33-38, model.md 3.7): an aerofoil turning about the mast,
+ * its force at the centre of effort. */
+typedef struct {
+    double ce[3];       /* centre of effort, yacht frame [m] */
+    double area, span;  /* [m^2], [m] */
+    fc_Section section; /* lift and drag of its angle of attack */
+} fc_SailConfig;
+
+/* The wing trim controller (model.md 3.6): the wing's angle of attack
+ * alpha = alpha0 + K_u (u_c - u) + K_phi s phi, clamped to [min, max], on
+ * the side that drives (s = +1 with the wind from starboard, -1 from port;
+ * s phi < 0 is heel to leeward, which eases the wing). */
+typedef struct {
+    double angleOfAttack; /* alpha0 [rad] */
+    double speedGain;     /* K_u [rad/(m/s)] */
+    double rollGain;      /* K_phi [rad/rad] */
+    double minAngle, maxAngle; /* [rad] */
+} fc_WingControl;
+
 /* One rudder blade (the port one; the starboard one mirrors it). */
 typedef struct {
     double x, y, rootZ;  /* quarter chord at the root, yacht frame [m] */
@@ -208,6 +227,8 @@ typedef struct {
     fc_HullForcesConfig hullForces;
     fc_RudderConfig rudder;
     fc_FoilConfig foil;
+    fc_SailConfig sail;
+    fc_WingControl wingControl;
     double speedTimeConstant; /* prescribed-speed propulsion [s] */
 } fc_Config;
 

@@ -21,6 +21,7 @@ struct fc_Model {
     fc_Waves waves;
     double wettedRest;      /* S_w0 [m^2] */
     double wettedRestHull[2]; /* S_w0 of the starboard and port demihulls [m^2] */
+    double ce[3];           /* the sail's centre of effort in B [m] */
     fc_Surface rudder[2];   /* starboard, port */
     fc_Surface tfoil[2];    /* at the rudder tips, when foils are fitted */
     fc_Surface foil[4];     /* L: shafts and tips; V: the two surfaces */
@@ -71,6 +72,8 @@ typedef struct {
     fc_Wrench wrench[FC_WRENCH_COUNT];
     double thrust;
     double wettedSurface;
+    double apparentWindSpeed, apparentWindAngle;
+    double wingCommand; /* of the wing trim controller, when on */
 } Evaluation;
 
 /* Why a state is outside the model (the right-hand side's return codes). */
@@ -157,7 +160,11 @@ static int evaluate(const fc_Model *m, double t, const double *y, double *ydot, 
     }
     w[FC_WRENCH_DAMPING] = fc_DampingWrench(m->b1, m->cfg.damping.quadratic,
                                       m->cfg.damping.wettedWeighting ? swRatio : 1.0, &k);
-    /* foils and sail come with later releases */
+    /* the wing sail in the apparent wind at its centre of effort (H 33-38) */
+    fc_ApparentWind aw = fc_ApparentWindAt(m->ce, &k, m->in.windSpeed, m->in.windDirection);
+    w[FC_WRENCH_SAIL] = fc_SailWrench(&m->cfg.sail, m->ce, act[FC_ACT_WING], &aw, m->cfg.env.airDensity, NULL);
+    ev->apparentWindSpeed = aw.speed;
+    ev->apparentWindAngle = aw.angle;
 
     for (int i = 0; i < FC_WRENCH_TOTAL; i++)
         if (m->def.excluded & (1u << i)) memset(&w[i], 0, sizeof w[i]);
@@ -188,6 +195,11 @@ static int evaluate(const fc_Model *m, double t, const double *y, double *ydot, 
         fc_RigidBodyAcceleration(&m->rb, nu, total, ydot + 6);
         double command[FC_ACT_COUNT];
         fc_ActuatorCommands(&m->cfg, &m->sw, &m->in, eta, nu, &k.R, y[FC_STATE_RIDEHEIGHT], command);
+        if (m->def.wingController) {
+            const fc_Actuator *wa = &m->cfg.actuator[FC_ACT_WING];
+            double c = fc_WingCommand(&m->cfg.wingControl, &aw, nu[0], m->in.speedTarget, eta[3]);
+            command[FC_ACT_WING] = c < wa->min ? wa->min : (c > wa->max ? wa->max : c);
+        }
         for (int i = 0; i < FC_ACT_COUNT; i++)
             ydot[12 + i] = fc_ActuatorRate(&m->cfg.actuator[i], command[i], act[i]);
         ydot[FC_STATE_RIDEHEIGHT] = fc_RideHeightSetPointRate(&m->cfg, m->in.rideHeightTarget, y[FC_STATE_RIDEHEIGHT]);
@@ -269,11 +281,6 @@ static bool checkDef(const fc_ModelDef *d, char *err, size_t errSize)
     if (d->propulsionMode < FC_PROPULSION_NONE || d->propulsionMode > FC_PROPULSION_SAIL) {
         fc_SetError(err, errSize, "propulsion.mode = %d is not one of 0 none, 1 prescribed speed, 2 constant thrust, 3 sail",
                     d->propulsionMode);
-        return false;
-    }
-    if (d->propulsionMode == FC_PROPULSION_SAIL || d->wingController) {
-        fc_SetError(err, errSize, "the wing sail and its controller are not modelled in this release "
-                                  "(propulsion.mode 3, wing.controller)");
         return false;
     }
     const double vals[] = {d->maxStep, d->tolerance, d->initialSpeed, d->initialHeading, d->initialHeave,
@@ -372,6 +379,7 @@ fc_Model *fc_ModelCreate(const fc_Config *cfg, const fc_Hull *hull, const fc_Mod
                           rc->section};
     }
     buildFoils(m);
+    for (int i = 0; i < 3; i++) m->ce[i] = cfg->sail.ce[i] - m->mp.cg[i];
     /* G's elevation at static equilibrium: from the mesh, or (no mesh) its
      * height above the configured waterline */
     m->zEq = hull ? hull->zEq : m->mp.cg[2];
@@ -485,6 +493,8 @@ void fc_ModelOutputs(const fc_Model *m, fc_Outputs *out)
     out->wettedSurface = ev.wettedSurface;
     out->wettedSurfaceRatio = ev.wettedSurface / m->wettedRest;
     out->thrust = ev.thrust;
+    out->apparentWindSpeed = ev.apparentWindSpeed;
+    out->apparentWindAngle = ev.apparentWindAngle;
     memcpy(out->wrench, ev.wrench, sizeof out->wrench);
     out->rhsCount = m->rhsCount;
     out->stepCount = m->stepOffset + fc_IntegratorSteps(m->integrator);

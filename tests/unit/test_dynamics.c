@@ -34,7 +34,7 @@ static fc_ModelDef quietDef(int solver, double step)
     d.maxStep = step;
     d.tolerance = 1e-10;
     d.hydrostatics = FC_HYDROSTATICS_LINEAR;
-    d.excluded = 1u << FC_WRENCH_HULL | 1u << FC_WRENCH_RUDDERS; /* the rigid body alone */
+    d.excluded = 1u << FC_WRENCH_HULL | 1u << FC_WRENCH_RUDDERS | 1u << FC_WRENCH_SAIL; /* the rigid body alone */
     d.propulsionMode = FC_PROPULSION_NONE;
     d.initialSpeed = 0.0;
     return d;
@@ -256,7 +256,7 @@ int main(void)
         in.speedTarget = 5.0;
         d = fc_DefaultModelDef();
         d.hydrostatics = FC_HYDROSTATICS_LINEAR;
-        d.excluded = 1u << FC_WRENCH_HULL | 1u << FC_WRENCH_RUDDERS;
+        d.excluded = 1u << FC_WRENCH_HULL | 1u << FC_WRENCH_RUDDERS | 1u << FC_WRENCH_SAIL;
         d.solver = FC_SOLVER_RK4;
         d.initialSpeed = 3.0;
         d.initialRoll = 0.03;

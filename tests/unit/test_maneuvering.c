@@ -77,11 +77,11 @@ int main(void)
     fc_ModelAdvance(m, 10.0);
     fc_Outputs o;
     fc_ModelOutputs(m, &o);
-    double drag = -(o.wrench[FC_WRENCH_HULL].f[0] + o.wrench[FC_WRENCH_RUDDERS].f[0]);
-    printf("5 m/s: thrust %.2f N, hull %.2f N, rudders %.2f N\n", o.thrust, -o.wrench[FC_WRENCH_HULL].f[0],
-           -o.wrench[FC_WRENCH_RUDDERS].f[0]);
+    double drag = -(o.wrench[FC_WRENCH_HULL].f[0] + o.wrench[FC_WRENCH_RUDDERS].f[0] + o.wrench[FC_WRENCH_SAIL].f[0]);
+    printf("5 m/s: thrust %.2f N, hull %.2f N, rudders %.2f N, wing (windage) %.2f N\n", o.thrust,
+           -o.wrench[FC_WRENCH_HULL].f[0], -o.wrench[FC_WRENCH_RUDDERS].f[0], -o.wrench[FC_WRENCH_SAIL].f[0]);
     CHECK_TRUE(&c, o.thrust > 100.0, "sailing takes thrust (%g N)", o.thrust);
-    CHECK_NEAR(&c, o.thrust / drag, 1.0, 1e-3, "thrust = resistance at steady speed");
+    CHECK_NEAR(&c, o.thrust / drag, 1.0, 1e-3, "thrust = hull, rudder and wing drag at steady speed");
     CHECK_NEAR(&c, o.nu[0], 5.0, 1e-6, "speed held");
     /* to the single-precision rounding of the mesh: 1e-2 N of 1.8 kN of drag */
     CHECK_NEAR(&c, o.wrench[FC_WRENCH_HULL].f[1], 0.0, 1e-2, "no side force sailing straight");

@@ -1,0 +1,97 @@
+/* Wind and wing sail (model.md 3.7, H 33-38): the log law against a hand
+ * calculation and its reference height; the apparent wind of a boat at rest
+ * is the true wind; head to wind at zero wing angle there is no side force;
+ * the force grows as the square of the apparent wind; wind from starboard
+ * heels the boat to port; a harsh gust capsizes it into FC_DISCARD. */
+#include "check.h"
+#include "fc_internal.h"
+
+#define PI 3.14159265358979323846
+#define DEG (PI / 180.0)
+
+int main(void)
+{
+    fc_TestCounts c = {0};
+    /* U10 = 15.43 m/s (30 kn): K = 1e-4 (7.5 + 0.67 x 15.43) = 1.78381e-3,
+     * sqrt K = 0.0422352, z0 = 10 exp(-0.4 / 0.0422352) = 7.704e-4 m (open sea,
+     * 1e-4..1e-3), U* = sqrt(K) U10 = 0.651689 m/s; TWS(z) = U* / 0.4 ln(z / z0):
+     * TWS(2) = 1.629223 x 7.86172 = 12.808, TWS(20) = 1.629223 x 10.16430 = 16.560 */
+    const double U10 = 15.43;
+    CHECK_NEAR(&c, fc_TrueWindSpeed(U10, 10.0), U10, 1e-12, "log law: TWS at 10 m is the input");
+    CHECK_NEAR(&c, fc_TrueWindSpeed(U10, 2.0), 12.808, 2e-3, "log law at 2 m (hand calculation)");
+    CHECK_NEAR(&c, fc_TrueWindSpeed(U10, 20.0), 16.560, 2e-3, "log law at 20 m (hand calculation)");
+    CHECK_NEAR(&c, fc_TrueWindSpeed(U10, 1e-5), 0.0, 0.0, "no wind below the roughness length");
+    CHECK_NEAR(&c, fc_TrueWindSpeed(0.0, 10.0), 0.0, 0.0, "no wind, no wind");
+
+    fc_Config cfg;
+    char err[512];
+    if (fc_ConfigLoad(FC_TEST_CONFIG, &cfg, err, sizeof err) != FC_OK) {
+        fprintf(stderr, "%s\n", err);
+        return 2;
+    }
+    const double ce[3] = {1.5, 0.0, 8.1}; /* a centre of effort 10 m up with G 1.9 m up */
+    double eta[6] = {0, 0, 1.9, 0, 0, 0}, nu[6] = {0, 0, 0, 0, 0, 0};
+    fc_Kinematics k = {eta, nu, fc_RotationEB(0, 0, 0), 0};
+    /* at rest the apparent wind is the true wind at the centre of effort */
+    fc_ApparentWind aw = fc_ApparentWindAt(ce, &k, U10, 0.5);
+    double tws = fc_TrueWindSpeed(U10, 10.0);
+    CHECK_NEAR(&c, aw.speed, tws, 1e-12, "at rest: apparent speed = true speed at the CE");
+    CHECK_NEAR(&c, aw.angle, 0.5, 1e-12, "at rest: apparent angle = true wind angle");
+    CHECK_NEAR(&c, aw.v[0], -tws * cos(0.5), 1e-12, "air moves away from where it comes from");
+
+    /* head to wind at zero wing angle: drag only, no side force, no heel */
+    nu[0] = 5.0;
+    aw = fc_ApparentWindAt(ce, &k, U10, 0.0);
+    fc_Wrench w = fc_SailWrench(&cfg.sail, ce, 0.0, &aw, 1.225, NULL);
+    CHECK_NEAR(&c, aw.speed, tws + 5.0, 1e-12, "head to wind: apparent = true + boat speed");
+    CHECK_NEAR(&c, w.f[1], 0.0, 1e-9, "head to wind, wing at 0: no side force");
+    CHECK_NEAR(&c, w.f[3], 0.0, 1e-9, "head to wind, wing at 0: no heel");
+    CHECK_TRUE(&c, w.f[0] < 0.0, "head to wind: drag aft");
+
+    /* the force goes as the square of the apparent wind */
+    nu[0] = 0.0;
+    fc_ApparentWind a1 = fc_ApparentWindAt(ce, &k, 8.0, -60 * DEG), a2 = fc_ApparentWindAt(ce, &k, 16.0, -60 * DEG);
+    fc_Wrench w1 = fc_SailWrench(&cfg.sail, ce, -40 * DEG, &a1, 1.225, NULL),
+              w2 = fc_SailWrench(&cfg.sail, ce, -40 * DEG, &a2, 1.225, NULL);
+    double r = (a2.speed / a1.speed) * (a2.speed / a1.speed);
+    printf("apparent wind %.3f and %.3f m/s: side force %.1f and %.1f N (ratio %.4f, speed ratio squared %.4f)\n",
+           a1.speed, a2.speed, w1.f[1], w2.f[1], w2.f[1] / w1.f[1], r);
+    CHECK_NEAR(&c, w2.f[1] / w1.f[1], r, 1e-9 * r, "force ~ V_aw^2");
+    CHECK_TRUE(&c, w1.f[1] > 0.0 && w1.f[3] < 0.0, "wind from starboard: force to port, heeling moment to port");
+
+    /* wind from starboard heels the boat to port in the model */
+    fc_Hull *hull = fc_HullCreate(&cfg, err, sizeof err);
+    fc_ModelDef d = fc_DefaultModelDef();
+    d.initialSpeed = 5.0;
+    fc_Inputs in = fc_DefaultInputs();
+    in.speedTarget = 5.0;
+    in.windSpeed = 8.0;
+    in.windDirection = -90 * DEG; /* from starboard */
+    in.wingCommand = -60 * DEG;   /* outside the actuator's 25 deg: saturated at -25 deg */
+    fc_Model *m = fc_ModelCreate(&cfg, hull, &d, &in, 0, err, sizeof err);
+    CHECK_TRUE(&c, m != NULL, "%s", err);
+    fc_ModelAdvance(m, 10.0);
+    fc_Outputs o;
+    fc_ModelOutputs(m, &o);
+    printf("wind from starboard, 8 m/s: roll %.3f deg, sail Y %.1f N, AWA %.1f deg\n", o.eta[3] / DEG,
+           o.wrench[FC_WRENCH_SAIL].f[1], o.apparentWindAngle / DEG);
+    CHECK_TRUE(&c, o.eta[3] < 0.0, "wind from starboard heels to port (roll < 0)");
+    CHECK_TRUE(&c, o.apparentWindAngle < 0.0, "apparent wind from starboard (angle < 0)");
+    fc_ModelDestroy(m);
+
+    /* a harsh gust on the beam capsizes the yacht: FC_DISCARD, state kept */
+    in.windSpeed = 60.0;
+    in.wingCommand = -10 * DEG;
+    m = fc_ModelCreate(&cfg, hull, &d, &in, 0, err, sizeof err);
+    fc_Status st = FC_OK;
+    int i;
+    for (i = 1; i <= 400 && st == FC_OK; i++) st = fc_ModelAdvance(m, i * 0.05);
+    fc_ModelOutputs(m, &o);
+    printf("60 m/s on the beam: %s at t = %.2f s, roll %.1f deg\n", st == FC_DISCARD ? "discard" : "no discard",
+           fc_ModelTime(m), o.eta[3] / DEG);
+    CHECK_TRUE(&c, st == FC_DISCARD, "capsize ends in FC_DISCARD");
+    CHECK_TRUE(&c, isfinite(o.eta[3]) && fabs(o.eta[3]) < 85 * DEG, "the kept state is finite and before the capsize");
+    fc_ModelDestroy(m);
+    fc_HullDestroy(hull);
+    return fc_TestFinish(&c);
+}
