@@ -569,3 +569,45 @@ int fcm_zigzag_analyse(const double *t, const double *psi_r, size_t n, size_t i_
     if (r->n_extrema >= 2) r->second_overshoot = fabs(r->extremum_psi[1]) - heading;
     return 0;
 }
+
+int fcm_oscillation_between(const double *t, const double *y, size_t n, double ta, double tb,
+                            fcm_oscillation *r)
+{
+    r->mean = r->amplitude = r->rms = r->min = r->max = NAN;
+    r->n = 0;
+    size_t i0 = 0;
+    while (i0 < n && !(t[i0] >= ta)) i0++;
+    size_t i1 = i0; /* one past the last sample in the window */
+    while (i1 < n && t[i1] <= tb) i1++;
+    r->n = i1 - i0;
+    if (r->n < 2) return -1;
+    size_t m = r->n;
+    const double *tw = t + i0, *yw = y + i0;
+    r->mean = fcm_mean(tw, yw, m);
+    double span = tw[m - 1] - tw[0], sum = 0.0;
+    for (size_t i = 1; i < m; i++) {
+        double a = yw[i - 1] - r->mean, b = yw[i] - r->mean;
+        sum += 0.5 * (a * a + b * b) * (tw[i] - tw[i - 1]);
+    }
+    r->rms = span > 0.0 ? sqrt(sum / span) : 0.0;
+    size_t imin = i0, imax = i0;
+    for (size_t i = i0; i < i1; i++) {
+        if (y[i] < y[imin]) imin = i;
+        if (y[i] > y[imax]) imax = i;
+    }
+    double tp, yp;
+    /* refine with the record's neighbours, only if they are in the window
+     * too (a vertex outside it would belong to the settling) */
+    r->min = y[imin];
+    if (imin > i0 && imin + 1 < i1) {
+        fcm_parabolic_peak(t, y, n, imin, &tp, &yp);
+        if (yp < r->min) r->min = yp;
+    }
+    r->max = y[imax];
+    if (imax > i0 && imax + 1 < i1) {
+        fcm_parabolic_peak(t, y, n, imax, &tp, &yp);
+        if (yp > r->max) r->max = yp;
+    }
+    r->amplitude = 0.5 * (r->max - r->min);
+    return 0;
+}

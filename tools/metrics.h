@@ -199,6 +199,27 @@ typedef struct {
 int fcm_zigzag_analyse(const double *t, const double *psi_r, size_t n, size_t i_exec,
                        double heading, fcm_zigzag_result *r);
 
+/* ------------------------------------------------------------------------ */
+/* course keeping in waves (docs/maneuvers.md) */
+
+typedef struct {
+    double mean;      /* time average (trapezoidal rule) over the window */
+    double amplitude; /* half (max - min) over the window */
+    double rms;       /* sqrt of the time average of (y - mean)^2 */
+    double min, max;  /* extremes, interior ones refined by fcm_parabolic_peak */
+    size_t n;         /* samples in the window */
+} fcm_oscillation;
+
+/* Statistics of y over the samples with ta <= t[i] <= tb (the window is the
+ * samples themselves, no end interpolation). An interior extreme sample
+ * (one with a neighbour on either side in the record) is refined by the
+ * parabola through it and its neighbours, so a coarsely sampled sine gives
+ * its true amplitude. A sine of amplitude A over whole periods has
+ * amplitude A and rms A / sqrt(2) up to the trapezoidal error. Fewer than 2
+ * samples: every value NaN (n may be 0 or 1). Returns 0, or -1 then. */
+int fcm_oscillation_between(const double *t, const double *y, size_t n, double ta, double tb,
+                            fcm_oscillation *r);
+
 #ifdef __cplusplus
 }
 #endif

@@ -30,6 +30,10 @@ add_test(NAME fmu.test_metrics COMMAND test_metrics)
 add_executable(test_maneuver_metrics test_maneuver_metrics.c)
 target_link_libraries(test_maneuver_metrics PRIVATE fcm_metrics m)
 add_test(NAME fmu.test_maneuver_metrics COMMAND test_maneuver_metrics)
+# course-keeping metrics in waves (mean, amplitude, rms) on a synthetic sine
+add_executable(test_wave_metrics test_wave_metrics.c)
+target_link_libraries(test_wave_metrics PRIVATE fcm_metrics m)
+add_test(NAME fmu.test_wave_metrics COMMAND test_wave_metrics)
 
 # The master CLI: cli_check runs a command and checks its exit status, that
 # stdout is one JSON object with finite values where asked, and that a failure
@@ -144,3 +148,34 @@ fc_cli_test(maneuver_stop_before_execute --fail "--stop-time 10 must be after th
   -- ${FOILCAT} turning-circle --stop-time 10)
 fc_cli_test(turning_no_heading_option --fail "unknown option '--heading' for scenario turning-circle"
   -- ${FOILCAT} turning-circle --heading 10)
+
+# waves (docs/maneuvers.md): straight-line course keeping in the paper's
+# quartering waves; finite metrics on the bare hull and on L-foils with the
+# ride-height and T-foil controllers; bad wave options fail with one line.
+set(FC_WAVES_STATS roll_mean,roll_amplitude,roll_rms,pitch_mean,pitch_amplitude,pitch_rms,yaw_mean,yaw_amplitude,yaw_rms,heave_mean,heave_amplitude,heave_rms,rudder_mean,rudder_amplitude,rudder_rms,rake_mean,rake_amplitude,rake_rms)
+fc_cli_test(waves_json
+  --json-finite wave_length,wave_height,wave_direction,wave_direction_relative,heading,settle,samples,speed_mean,${FC_WAVES_STATS}
+  --json-range wave_length:13.45:13.45 --json-range wave_height:0.538:0.538
+  --json-range wave_direction_relative:45:45 --json-range settle:30:30
+  --json-range speed_mean:10:10.6 --json-range roll_amplitude:0.001:30
+  --json-range pitch_amplitude:0.001:30 --json-range yaw_amplitude:0:10
+  -- ${FOILCAT} waves --json)
+fc_cli_test(waves_L_controllers_json
+  --json-finite ${FC_WAVES_STATS}
+  --json-range pitch_amplitude:0.001:30 --json-range rake_amplitude:0.0001:30
+  -- ${FOILCAT} waves --foils L --set foil.controller=true --set tfoil.controller=true --json)
+fc_cli_test(waves_options_csv
+  --json-range wave_length:20:20 --json-range wave_height:0.3:0.3
+  --json-range wave_direction:-60.000001:-59.999999 --json-range heading:29.999999:30.000001
+  --json-range wave_direction_relative:-90:-90 --json-range settle:5:5
+  --json-range speed_mean:4.5:5.5 --json-finite roll_rms,pitch_rms,yaw_rms,heave_rms
+  --csv ${CMAKE_CURRENT_BINARY_DIR}/waves.csv:201
+  -- ${FOILCAT} waves --wave-length 20 --wave-height 0.3 --wave-direction -90 --speed 5
+     --settle 5 --stop-time 10 --set initial.heading=0.5235987755982988 --json
+     --out ${CMAKE_CURRENT_BINARY_DIR}/waves.csv)
+fc_cli_test(waves_bad_length --fail "--wave-length must be positive, got '0'"
+  -- ${FOILCAT} waves --wave-length 0)
+fc_cli_test(waves_bad_height --fail "--wave-height expects a finite number, got 'x'"
+  -- ${FOILCAT} waves --wave-height x)
+fc_cli_test(waves_bad_settle --fail "--stop-time 20 must be after the settling time 30"
+  -- ${FOILCAT} waves --stop-time 20)
