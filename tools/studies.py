@@ -2,7 +2,7 @@
 """The paper's foil studies (issue 5 point 4; docs/foil-studies.md), through
 the C master `foilcat`.
 
-    .venv/bin/python tools/studies.py [all|turning|phase|zigzag|trudder] \\
+    .venv/bin/python tools/studies.py [all|turning|phase|zigzag|trudder|sailing|seaway] \\
         [--out results/studies] [--quick] [--master PATH] [--fmu PATH] [--jobs 2]
 
 Each study drives `build/bin/foilcat` by subprocess (`--json` for the
@@ -38,9 +38,28 @@ text (STUDY.txt, also on stdout), and PNG plots (matplotlib, Agg):
   over the last 10 s, with a least-squares fit c0 + c1 U + c2 U^2 per angle
   (trudder-fit.csv, trudder-pitch.png).
 
-`all` runs the four; the phase study reuses the turning circles of the same
+- sailing: zigzag 10/10 with L-foils under the wing (Fig. 12): 20 kn target
+  (start speed and autopilot.speed 10.29 m/s), TWS 30 kn (15.43 m/s), TWA 60
+  deg starboard tack (wind.direction = heading - 60 deg, "from"),
+  propulsion.mode 3 with wing.controller, T-foil controller on, rake
+  controller on and off: first and second overshoots, the first (to port,
+  bearing away) being the downwind one, the second the upwind one
+  (sailing.csv, sailing-timeseries.png).
+- seaway: `foilcat waves`, course keeping in the paper's quartering waves
+  (lambda/L = 1, H/lambda = 0.04, travelling to the course + 45 deg) at 20 kn
+  with the same wind and L-foils, rake controller on and off: amplitudes and
+  RMS of roll, pitch, yaw, heave; roll, pitch and yaw phase planes (angle vs
+  body rate, seaway-phase.png, classified by tools/phaseplane.py); the ratios
+  of the amplitudes with / without active rake control (seaway-ratio.csv).
+
+For sailing and seaway, a sail case the FMU refuses (the sail not modelled
+yet) is replaced by the same case at prescribed surge speed in no wind,
+labelled propulsion "speed-no-wind"; the refused sail rows stay in the tables.
+
+`all` runs the six; the phase study reuses the turning circles of the same
 invocation. `--quick` runs a reduced set (Fn 0.2, 0.5, 0.85; tow speeds 2, 4,
-6 m/s). Cases run `--jobs` at a time (default 2).
+6 m/s; 60 s instead of 150 s in waves). Cases run `--jobs` at a time
+(default 2).
 
 A configuration the FMU refuses (for instance foils that this FMU release
 does not model: fmi2ExitInitializationMode fails; or a variable it does not
@@ -105,7 +124,7 @@ PROPULSION = {  # key: (label, foilcat arguments)
 STYLES = {"speed": "-", "thrust": "--"}
 NAN = math.nan
 OK, REFUSED, FAILED = "ok", "refused", "failed"
-STUDIES = ("turning", "phase", "zigzag", "trudder")
+STUDIES = ("turning", "phase", "zigzag", "trudder", "sailing", "seaway")
 
 
 def froude_speed(fn):
@@ -790,6 +809,288 @@ def plot_trudder(rows, fits, outdir):
 
 
 # ---------------------------------------------------------------------------
+# sailing under the wing: zigzag 10/10 (Fig. 12) and course keeping in
+# quartering waves (Figs. 13-14)
+
+SAIL_SPEED = 10.29          # m/s, 20 kn: the target (autopilot.speed) / the prescribed speed
+SAIL_TWS = 15.43            # m/s, 30 kn at 10 m
+SAIL_TWA = 60.0             # deg, starboard tack: wind.direction = heading - TWA ("from")
+SAIL_HEADING = 0.0          # deg, initial.heading = autopilot.heading
+SAIL_ZIGZAG = (10.0, 10.0)  # rudder / heading, deg
+SEAWAY_SETTLE = 30.0        # s excluded from the metrics (the master's default)
+SEAWAY_STOP = {False: 150.0, True: 60.0}   # s, full / --quick
+PAPER_DOWNWIND_OVERSHOOT = 2.0  # deg, "downwind overshoot up to about 2 deg" (data.md)
+
+
+def sail_args():
+    wind_from = math.radians(SAIL_HEADING - SAIL_TWA)
+    return ["--set", "propulsion.mode=3", "--set", "wing.controller=true",
+            "--set", f"wind.speed={SAIL_TWS:g}", "--set", f"wind.direction={wind_from:.12g}"]
+
+
+# propulsion of the sailing studies: the wing in the wind, and, while the
+# FMU refuses the sail, prescribed speed in no wind (labelled so)
+SAIL_PROPULSION = {
+    "sail": ("wing sail, TWS 30 kn, TWA 60 deg starboard tack", sail_args),
+    "speed-no-wind": ("prescribed speed, no wind (the sail refused: pending)",
+                      lambda: ["--set", "propulsion.mode=1"]),
+}
+RAKE = {True: "active rake control", False: "fixed rake"}
+RAKE_KEY = {True: "rake-on", False: "rake-off"}
+
+
+def rake_args(on):
+    return ["--foils", "L", "--set", f"foil.controller={'true' if on else 'false'}",
+            "--set", "tfoil.controller=true"]
+
+
+def run_sail_cases(runner, make):
+    """make(prop, rake_on) -> Case. The sail cases first; for each refused,
+    the prescribed-speed no-wind case of the same rake setting. Returns the
+    cases run, sail ones first."""
+    sail = [make("sail", on) for on in (True, False)]
+    runner.run(sail)
+    fallback = [make("speed-no-wind", c.rake) for c in sail if c.status == REFUSED]
+    if fallback:
+        say("studies: note: the FMU refused the sail (propulsion.mode 3, wing.controller); "
+            "running with prescribed speed and no wind instead, labelled "
+            "'speed-no-wind' (the sail results are pending)")
+        runner.run(fallback)
+    return sail + fallback
+
+
+def _sail_row(c):
+    return dict(propulsion=c.prop, rake_control=bool(c.rake), status=c.status)
+
+
+def study_sailing(runner, outdir, quick):
+    rud, head = SAIL_ZIGZAG
+
+    def make(prop, on):
+        c = Case(f"sailing-{prop}-{RAKE_KEY[on]}-10-10",
+                 ["zigzag"] + rake_args(on) +
+                 ["--rudder", f"{rud:g}", "--heading", f"{head:g}", "--speed", f"{SAIL_SPEED}",
+                  "--set", f"initial.heading={math.radians(SAIL_HEADING):.12g}"]
+                 + SAIL_PROPULSION[prop][1](), "L")
+        c.prop, c.rake = prop, on
+        return c
+
+    cases = run_sail_cases(runner, make)
+    rows, traces = [], {}
+    for c in cases:
+        m = c.metrics
+        r = _sail_row(c)
+        r.update(first_overshoot=_num(m, "first_overshoot"),
+                 second_overshoot=_num(m, "second_overshoot"),
+                 downwind_overshoot=_num(m, "first_overshoot"),
+                 upwind_overshoot=_num(m, "second_overshoot"),
+                 paper_downwind_max=PAPER_DOWNWIND_OVERSHOOT,
+                 initial_turning_time=_num(m, "initial_turning_time"),
+                 time_to_check_yaw=_num(m, "time_to_check_yaw"), period=_num(m, "period"),
+                 speed=_num(m, "speed"), speed_mean=NAN, roll_mean=NAN, roll_amplitude=NAN,
+                 pitch_amplitude=NAN, note=c.reason)
+        if c.ok:
+            s = c.series()
+            t = s["time"]
+            te = _num(m, "execute_time")
+            te = te if math.isfinite(te) else mv.APPROACH
+            ie = int(np.searchsorted(t, te - 1e-9))
+            sl = slice(ie, len(t))
+            roll = np.degrees(s["attitude.roll"])
+            r.update(speed_mean=mv.time_average(t[sl], s["speed"][sl]),
+                     roll_mean=mv.time_average(t[sl], roll[sl]),
+                     roll_amplitude=pp.half_range(roll[sl]),
+                     pitch_amplitude=pp.half_range(np.degrees(s["attitude.pitch"][sl])),
+                     note="")
+            traces[(c.prop, c.rake)] = dict(t=t - t[ie], psi=mv.relative_heading_deg(
+                s["attitude.yaw"], ie), rudder=np.degrees(s["rudder.angle"]),
+                rake=np.degrees(s["foil.rake"]), roll=roll)
+        rows.append(r)
+    columns = ["propulsion", "rake_control", "status", "first_overshoot", "second_overshoot",
+               "downwind_overshoot", "upwind_overshoot", "paper_downwind_max",
+               "initial_turning_time", "time_to_check_yaw", "period", "speed", "speed_mean",
+               "roll_mean", "roll_amplitude", "pitch_amplitude", "note"]
+    specs = dict(first_overshoot=".2f", second_overshoot=".2f", downwind_overshoot=".2f",
+                 upwind_overshoot=".2f", paper_downwind_max=".1f", initial_turning_time=".2f",
+                 time_to_check_yaw=".2f", period=".2f", speed=".3f", speed_mean=".3f",
+                 roll_mean=".2f", roll_amplitude=".2f", pitch_amplitude=".3f")
+    notes = [f"zigzag {rud:g}/{head:g}, L-foils, T-foil pitch controller on, rake controller on "
+             "(active rake control) or off (fixed rake, foil.rakeCommand 0); start and target "
+             f"speed {SAIL_SPEED} m/s (20 kn); sail: TWS {SAIL_TWS} m/s (30 kn) at 10 m, "
+             f"wind.direction = heading - {SAIL_TWA:g} deg (from, starboard tack), "
+             "propulsion.mode 3, wing.controller on.",
+             "The first execute is to port, away from the wind (bearing away): the first "
+             "overshoot (past +10 deg) is the downwind one, the second (past -10 deg, towards "
+             "the wind, luffing) the upwind one. Overshoots in deg, times in s, roll (> 0 heel "
+             "to starboard) and pitch after the execute.",
+             "propulsion speed-no-wind: the sail was refused by this FMU (pending); prescribed "
+             "surge speed, no wind, so upwind/downwind only name the sides."]
+    write_table(outdir, "sailing", columns, rows,
+                "sailing: zigzag 10/10 under the wing, 20 kn, TWS 30 kn, TWA 60 deg "
+                "(paper Fig. 12):", specs, notes)
+    plot_sailing(traces, outdir)
+    return cases, rows
+
+
+def plot_sailing(traces, outdir):
+    plt = _plt()
+    fig, axes = plt.subplots(2, 1, figsize=(9, 7), sharex=True)
+    colors = {True: "tab:red", False: "tab:blue"}
+    styles = {"sail": "-", "speed-no-wind": "--"}
+    for (prop, on), tr in traces.items():
+        lab = f"{RAKE[on]}, {prop}"
+        axes[0].plot(tr["t"], tr["psi"], color=colors[on], ls=styles[prop], label=f"heading, {lab}")
+        axes[0].plot(tr["t"], tr["rudder"], color=colors[on], ls=styles[prop], lw=0.8, alpha=0.6,
+                     label=f"rudder, {lab}")
+        axes[1].plot(tr["t"], tr["roll"], color=colors[on], ls=styles[prop], label=f"roll, {lab}")
+        axes[1].plot(tr["t"], tr["rake"], color=colors[on], ls=styles[prop], lw=0.8, alpha=0.6,
+                     label=f"rake, {lab}")
+    for y in (-SAIL_ZIGZAG[1], SAIL_ZIGZAG[1]):
+        axes[0].axhline(y, color="0.6", lw=0.8, ls=":")
+    axes[0].set_ylabel("heading change, rudder (deg)")
+    axes[0].set_title("zigzag 10/10 under the wing (Fig. 12): + to port = downwind", fontsize=10)
+    axes[1].set_ylabel("roll, applied rake (deg)")
+    axes[1].set_xlabel("time after the execute (s)")
+    for ax in axes:
+        ax.set_xlim(left=-5)
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7, handlelength=3)
+        if not traces:
+            ax.text(0.5, 0.5, "no case ran", transform=ax.transAxes, ha="center", color="0.4")
+    fig.tight_layout()
+    fig.savefig(pathlib.Path(outdir) / "sailing-timeseries.png", dpi=110)
+    plt.close(fig)
+
+
+SEAWAY_DOF = (  # name, angle output (None: the heading error), rate output
+    ("roll", "attitude.roll", "rate.p"),
+    ("pitch", "attitude.pitch", "rate.q"),
+    ("yaw", None, "rate.r"),
+)
+
+
+def study_seaway(runner, outdir, quick):
+    stop = SEAWAY_STOP[bool(quick)]
+
+    def make(prop, on):
+        c = Case(f"seaway-{prop}-{RAKE_KEY[on]}",
+                 ["waves"] + rake_args(on) +
+                 ["--speed", f"{SAIL_SPEED}", "--stop-time", f"{stop:g}",
+                  "--settle", f"{SEAWAY_SETTLE:g}",
+                  "--set", f"initial.heading={math.radians(SAIL_HEADING):.12g}"]
+                 + SAIL_PROPULSION[prop][1](), "L")
+        c.prop, c.rake = prop, on
+        return c
+
+    cases = run_sail_cases(runner, make)
+    rows, planes = [], {}
+    for c in cases:
+        m = c.metrics
+        r = _sail_row(c)
+        for k in ("wave_length", "wave_height", "wave_direction_relative", "speed_mean"):
+            r[k] = _num(m, k)
+        for d in ("roll", "pitch", "yaw", "heave", "rake", "rudder"):
+            r[f"{d}_mean"] = _num(m, f"{d}_mean")
+            r[f"{d}_amplitude"] = _num(m, f"{d}_amplitude")
+            r[f"{d}_rms"] = _num(m, f"{d}_rms")
+        for d, _, _ in SEAWAY_DOF:
+            r[f"{d}_rate_amplitude"] = NAN
+            r[f"{d}_class"] = ""
+        r["note"] = c.reason
+        if c.ok:
+            s = c.series()
+            t = s["time"]
+            w = t >= SEAWAY_SETTLE - 1e-9
+            heading = math.radians(SAIL_HEADING)
+            for d, out, rate in SEAWAY_DOF:
+                if out is None:
+                    x = np.degrees(mv.unwrap_finite(s["attitude.yaw"]) - heading)
+                else:
+                    x = np.degrees(s[out])
+                xd = np.degrees(s[rate])
+                planes[(c.prop, c.rake, d)] = (x[w], xd[w])
+                r[f"{d}_rate_amplitude"] = pp.half_range(xd[w])
+                if np.count_nonzero(w) >= 6:
+                    r[f"{d}_class"] = pp.classify(t[w], x[w], xd[w])["classification"]
+            r["note"] = ""
+        rows.append(r)
+    columns = (["propulsion", "rake_control", "status", "wave_length", "wave_height",
+                "wave_direction_relative", "speed_mean"] +
+               [f"{d}_{q}" for d in ("roll", "pitch", "yaw", "heave", "rake", "rudder")
+                for q in ("mean", "amplitude", "rms")] +
+               [f"{d}_{q}" for d, _, _ in SEAWAY_DOF for q in ("rate_amplitude", "class")] +
+               ["note"])
+    specs = {k: ".3f" for k in columns if k.endswith(("_mean", "_amplitude", "_rms"))}
+    specs.update(wave_length=".2f", wave_height=".3f", wave_direction_relative=".0f")
+    shown = ["propulsion", "rake_control", "status", "speed_mean", "roll_amplitude",
+             "pitch_amplitude", "yaw_amplitude", "heave_amplitude", "rake_amplitude",
+             "pitch_rms", "roll_class", "pitch_class", "yaw_class", "note"]
+    notes = [f"`foilcat waves`: regular Stokes waves lambda = 13.45 m (lambda/L = 1), H = 0.538 m "
+             "(H/lambda = 0.04), travelling to 45 deg from the course (quartering: from the "
+             "starboard quarter); L-foils, T-foil controller on, rake controller on or off; "
+             f"{SAIL_SPEED} m/s (20 kn), heading autopilot; metrics over {SEAWAY_SETTLE:g} s to "
+             f"{stop:g} s: amplitude = half (max - min), rms about the mean; angles in deg, "
+             "heave (position.z) in m; yaw = psi - autopilot.heading.",
+             "phase planes: roll vs rate.p, pitch vs rate.q, yaw vs rate.r (body rates, deg/s), "
+             "classified by tools/phaseplane.py over the same window (seaway-phase.png).",
+             "propulsion speed-no-wind: the sail was refused by this FMU (pending); prescribed "
+             "surge speed, no wind."]
+    write_table(outdir, "seaway", columns, rows,
+                "seaway: course keeping in quartering waves at 20 kn (paper Figs. 13-14):",
+                specs, notes, shown)
+    ratios = []
+    for prop in SAIL_PROPULSION:
+        on = next((r for r in rows if r["propulsion"] == prop and r["rake_control"]), None)
+        off = next((r for r in rows if r["propulsion"] == prop and not r["rake_control"]), None)
+        if on is None or off is None:
+            continue
+        q = dict(propulsion=prop, status=OK if on["status"] == off["status"] == OK else
+                 (on["status"] if on["status"] != OK else off["status"]))
+        for d in ("roll", "pitch", "yaw", "heave"):
+            a, b = on[f"{d}_amplitude"], off[f"{d}_amplitude"]
+            q[f"{d}_ratio"] = a / b if math.isfinite(a) and math.isfinite(b) and b > 0 else NAN
+        ratios.append(q)
+    write_table(outdir, "seaway-ratio",
+                ["propulsion", "status", "pitch_ratio", "roll_ratio", "yaw_ratio", "heave_ratio"],
+                ratios, "amplitude with active rake control / without (paper: pitch about 0.5, "
+                "roll and yaw above 1):",
+                dict(pitch_ratio=".3f", roll_ratio=".3f", yaw_ratio=".3f", heave_ratio=".3f"))
+    plot_seaway(planes, rows, outdir)
+    return cases, rows
+
+
+def plot_seaway(planes, rows, outdir):
+    plt = _plt()
+    props = [p for p in SAIL_PROPULSION if any(r["propulsion"] == p for r in rows)] or ["sail"]
+    fig, axes = plt.subplots(len(props), 3, figsize=(12, 3.8 * len(props)), squeeze=False)
+    colors = {True: "tab:red", False: "tab:blue"}
+    for i, prop in enumerate(props):
+        for j, (d, _, rate) in enumerate(SEAWAY_DOF):
+            ax = axes[i][j]
+            drawn = False
+            for on in (False, True):
+                if (prop, on, d) in planes:
+                    x, xd = planes[(prop, on, d)]
+                    ax.plot(x, xd, color=colors[on], lw=0.8, label=RAKE[on])
+                    drawn = True
+            if not drawn:
+                rr = [r for r in rows if r["propulsion"] == prop]
+                ax.text(0.5, 0.5, ", ".join(sorted({r["status"] for r in rr})) or "not run",
+                        transform=ax.transAxes, ha="center", va="center", color="0.4")
+            else:
+                ax.legend(fontsize=7)
+            ax.set_xlabel(f"{d} (deg)" + (" = psi - psi_c" if d == "yaw" else ""), fontsize=8)
+            ax.set_ylabel(f"{rate} (deg/s)", fontsize=8)
+            ax.set_title(f"{d}, {prop}", fontsize=9)
+            ax.grid(alpha=0.3)
+    fig.suptitle("phase planes in quartering waves at 20 kn, after the settling time "
+                 "(Figs. 13-14)", fontsize=10)
+    fig.tight_layout()
+    fig.savefig(pathlib.Path(outdir) / "seaway-phase.png", dpi=100)
+    plt.close(fig)
+
+
+# ---------------------------------------------------------------------------
 
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
@@ -811,7 +1112,7 @@ def main(argv=None):
     runner = Runner(a.master, a.fmu, outdir, a.jobs)
     todo = STUDIES if a.study == "all" else (a.study,)
     funcs = dict(turning=study_turning, phase=study_phase, zigzag=study_zigzag,
-                 trudder=study_trudder)
+                 trudder=study_trudder, sailing=study_sailing, seaway=study_seaway)
     cases = []
     for s in todo:
         say(f"studies: {s}{' (quick)' if a.quick else ''}")

@@ -24,7 +24,11 @@ FILES = {
     "zigzag": ["zigzag.csv", "zigzag.txt", "zigzag-timeseries.png", "zigzag-heave-phase.png"],
     "trudder": ["trudder.csv", "trudder.txt", "trudder-fit.csv", "trudder-fit.txt",
                 "trudder-pitch.png"],
+    "sailing": ["sailing.csv", "sailing.txt", "sailing-timeseries.png"],
+    "seaway": ["seaway.csv", "seaway.txt", "seaway-ratio.csv", "seaway-ratio.txt",
+               "seaway-phase.png"],
 }
+SAIL_STUDIES = ("sailing", "seaway")
 
 
 def run_study(study, out, fmu_path, master_path):
@@ -121,6 +125,8 @@ def test_bare_hull(study):
 def test_foils(study):
     name, out, stdout = study
     rows = rows_of(out, name)
+    if name in SAIL_STUDIES:
+        return  # test_sailing_cases
     if name == "trudder":
         skip_refused(rows, stdout)
         ok = [r for r in rows if r["status"] == st.OK]
@@ -153,3 +159,49 @@ def test_failure_kinds():
                                "build the model: foils = 1: ... not modelled") == st.REFUSED
     assert st.classify_failure("--set foo=1: unknown variable 'foo'") == st.REFUSED
     assert st.classify_failure("fmi2DoStep returned fmi2Discard at t=41.2 (h=0.05)") == st.FAILED
+
+
+@pytest.mark.parametrize("study", SAIL_STUDIES, indirect=True)
+def test_sailing_cases(study):
+    """sailing and seaway: the sail cases with and without active rake
+    control, each ok or refused; a refused one is replaced by the
+    prescribed-speed no-wind case of the same rake setting, which runs, and
+    the overshoots (sailing) or amplitudes and the pitch ratio (seaway) are
+    finite for every case that ran."""
+    name, out, stdout = study
+    rows = rows_of(out, name)
+    sail = [r for r in rows if r["propulsion"] == "sail"]
+    assert sorted(r["rake_control"] for r in sail) == ["false", "true"]
+    ran = [r for r in rows if r["status"] == st.OK]
+    for r in sail:
+        assert r["status"] in (st.OK, st.REFUSED, st.FAILED), r
+        if r["status"] == st.REFUSED:
+            assert "skipped" in stdout and r["note"], r
+            fb = [x for x in rows if x["propulsion"] == "speed-no-wind"
+                  and x["rake_control"] == r["rake_control"]]
+            assert len(fb) == 1 and fb[0]["status"] == st.OK, fb
+    assert ran
+    for r in ran:
+        if name == "sailing":
+            for k in ("first_overshoot", "second_overshoot", "downwind_overshoot",
+                      "upwind_overshoot", "speed_mean"):
+                assert math.isfinite(num(r[k])), (k, r)
+            assert num(r["downwind_overshoot"]) == num(r["first_overshoot"])
+            assert num(r["upwind_overshoot"]) == num(r["second_overshoot"])
+        else:
+            assert num(r["wave_length"]) == pytest.approx(13.45)
+            assert num(r["wave_height"]) == pytest.approx(0.538)
+            assert num(r["wave_direction_relative"]) == pytest.approx(45.0)
+            for d in ("roll", "pitch", "yaw", "heave"):
+                assert math.isfinite(num(r[f"{d}_amplitude"])), (d, r)
+                assert math.isfinite(num(r[f"{d}_rms"])), (d, r)
+            for d in ("roll", "pitch", "yaw"):
+                assert r[f"{d}_class"] in pp.CLASSES, (d, r)
+            if r["rake_control"] == "false":
+                assert num(r["rake_amplitude"]) == 0.0  # the rake is held
+    if name == "seaway":
+        ratios = rows_of(out, "seaway-ratio")
+        done = [q for q in ratios if q["status"] == st.OK]
+        assert done, ratios
+        for q in done:
+            assert 0.0 < num(q["pitch_ratio"]) < 10.0, q
