@@ -52,9 +52,9 @@ text (STUDY.txt, also on stdout), and PNG plots (matplotlib, Agg):
   body rate, seaway-phase.png, classified by tools/phaseplane.py); the ratios
   of the amplitudes with / without active rake control (seaway-ratio.csv).
 
-For sailing and seaway, a sail case the FMU refuses (the sail not modelled
-yet) is replaced by the same case at prescribed surge speed in no wind,
-labelled propulsion "speed-no-wind"; the refused sail rows stay in the tables.
+Sailing and seaway also run each case at prescribed surge speed in no wind,
+propulsion "speed-no-wind": the reference, and the only results when the FMU
+refuses the sail (the refused sail rows stay in the tables, with the reason).
 
 `all` runs the six; the phase study reuses the turning circles of the same
 invocation. `--quick` runs a reduced set (Fn 0.2, 0.5, 0.85; tow speeds 2, 4,
@@ -819,6 +819,7 @@ SAIL_HEADING = 0.0          # deg, initial.heading = autopilot.heading
 SAIL_ZIGZAG = (10.0, 10.0)  # rudder / heading, deg
 SEAWAY_SETTLE = 30.0        # s excluded from the metrics (the master's default)
 SEAWAY_STOP = {False: 150.0, True: 60.0}   # s, full / --quick
+YAW_KEPT = 10.0             # deg: a yaw amplitude below it is "course kept"
 PAPER_DOWNWIND_OVERSHOOT = 2.0  # deg, "downwind overshoot up to about 2 deg" (data.md)
 
 
@@ -832,7 +833,7 @@ def sail_args():
 # FMU refuses the sail, prescribed speed in no wind (labelled so)
 SAIL_PROPULSION = {
     "sail": ("wing sail, TWS 30 kn, TWA 60 deg starboard tack", sail_args),
-    "speed-no-wind": ("prescribed speed, no wind (the sail refused: pending)",
+    "speed-no-wind": ("prescribed speed, no wind (reference)",
                       lambda: ["--set", "propulsion.mode=1"]),
 }
 RAKE = {True: "active rake control", False: "fixed rake"}
@@ -845,18 +846,16 @@ def rake_args(on):
 
 
 def run_sail_cases(runner, make):
-    """make(prop, rake_on) -> Case. The sail cases first; for each refused,
-    the prescribed-speed no-wind case of the same rake setting. Returns the
-    cases run, sail ones first."""
-    sail = [make("sail", on) for on in (True, False)]
-    runner.run(sail)
-    fallback = [make("speed-no-wind", c.rake) for c in sail if c.status == REFUSED]
-    if fallback:
+    """make(prop, rake_on) -> Case. The sail cases and, as the reference
+    (and the stand-in while the FMU refuses the sail), the prescribed-speed
+    no-wind cases, each with and without active rake control."""
+    cases = [make(prop, on) for prop in SAIL_PROPULSION for on in (True, False)]
+    runner.run(cases)
+    if any(c.prop == "sail" and c.status == REFUSED for c in cases):
         say("studies: note: the FMU refused the sail (propulsion.mode 3, wing.controller); "
-            "running with prescribed speed and no wind instead, labelled "
-            "'speed-no-wind' (the sail results are pending)")
-        runner.run(fallback)
-    return sail + fallback
+            "only the 'speed-no-wind' cases (prescribed speed, no wind) have results, the "
+            "sail results are pending")
+    return cases
 
 
 def _sail_row(c):
@@ -887,7 +886,8 @@ def study_sailing(runner, outdir, quick):
                  paper_downwind_max=PAPER_DOWNWIND_OVERSHOOT,
                  initial_turning_time=_num(m, "initial_turning_time"),
                  time_to_check_yaw=_num(m, "time_to_check_yaw"), period=_num(m, "period"),
-                 speed=_num(m, "speed"), speed_mean=NAN, roll_mean=NAN, roll_amplitude=NAN,
+                 speed=_num(m, "speed"), speed_ratio=_num(m, "speed") / SAIL_SPEED,
+                 speed_mean=NAN, roll_mean=NAN, roll_amplitude=NAN,
                  pitch_amplitude=NAN, note=c.reason)
         if c.ok:
             s = c.series()
@@ -908,11 +908,13 @@ def study_sailing(runner, outdir, quick):
         rows.append(r)
     columns = ["propulsion", "rake_control", "status", "first_overshoot", "second_overshoot",
                "downwind_overshoot", "upwind_overshoot", "paper_downwind_max",
-               "initial_turning_time", "time_to_check_yaw", "period", "speed", "speed_mean",
+               "initial_turning_time", "time_to_check_yaw", "period", "speed", "speed_ratio",
+               "speed_mean",
                "roll_mean", "roll_amplitude", "pitch_amplitude", "note"]
     specs = dict(first_overshoot=".2f", second_overshoot=".2f", downwind_overshoot=".2f",
                  upwind_overshoot=".2f", paper_downwind_max=".1f", initial_turning_time=".2f",
-                 time_to_check_yaw=".2f", period=".2f", speed=".3f", speed_mean=".3f",
+                 time_to_check_yaw=".2f", period=".2f", speed=".3f", speed_ratio=".3f",
+                 speed_mean=".3f",
                  roll_mean=".2f", roll_amplitude=".2f", pitch_amplitude=".3f")
     notes = [f"zigzag {rud:g}/{head:g}, L-foils, T-foil pitch controller on, rake controller on "
              "(active rake control) or off (fixed rake, foil.rakeCommand 0); start and target "
@@ -923,8 +925,9 @@ def study_sailing(runner, outdir, quick):
              "overshoot (past +10 deg) is the downwind one, the second (past -10 deg, towards "
              "the wind, luffing) the upwind one. Overshoots in deg, times in s, roll (> 0 heel "
              "to starboard) and pitch after the execute.",
-             "propulsion speed-no-wind: the sail was refused by this FMU (pending); prescribed "
-             "surge speed, no wind, so upwind/downwind only name the sides."]
+             "propulsion speed-no-wind: the reference at prescribed surge speed in no wind "
+             "(upwind/downwind then only name the sides); speed = speed at the execute, "
+             "speed_ratio = speed / the 20 kn target."]
     write_table(outdir, "sailing", columns, rows,
                 "sailing: zigzag 10/10 under the wing, 20 kn, TWS 30 kn, TWA 60 deg "
                 "(paper Fig. 12):", specs, notes)
@@ -996,6 +999,9 @@ def study_seaway(runner, outdir, quick):
         for d, _, _ in SEAWAY_DOF:
             r[f"{d}_rate_amplitude"] = NAN
             r[f"{d}_class"] = ""
+        r["speed_ratio"] = r["speed_mean"] / SAIL_SPEED
+        ya = r["yaw_amplitude"]
+        r["course_kept"] = bool(ya < YAW_KEPT) if math.isfinite(ya) else None
         r["note"] = c.reason
         if c.ok:
             s = c.series()
@@ -1015,14 +1021,15 @@ def study_seaway(runner, outdir, quick):
             r["note"] = ""
         rows.append(r)
     columns = (["propulsion", "rake_control", "status", "wave_length", "wave_height",
-                "wave_direction_relative", "speed_mean"] +
+                "wave_direction_relative", "speed_mean", "speed_ratio", "course_kept"] +
                [f"{d}_{q}" for d in ("roll", "pitch", "yaw", "heave", "rake", "rudder")
                 for q in ("mean", "amplitude", "rms")] +
                [f"{d}_{q}" for d, _, _ in SEAWAY_DOF for q in ("rate_amplitude", "class")] +
                ["note"])
     specs = {k: ".3f" for k in columns if k.endswith(("_mean", "_amplitude", "_rms"))}
     specs.update(wave_length=".2f", wave_height=".3f", wave_direction_relative=".0f")
-    shown = ["propulsion", "rake_control", "status", "speed_mean", "roll_amplitude",
+    shown = ["propulsion", "rake_control", "status", "speed_ratio", "course_kept",
+             "roll_amplitude",
              "pitch_amplitude", "yaw_amplitude", "heave_amplitude", "rake_amplitude",
              "pitch_rms", "roll_class", "pitch_class", "yaw_class", "note"]
     notes = [f"`foilcat waves`: regular Stokes waves lambda = 13.45 m (lambda/L = 1), H = 0.538 m "
@@ -1033,8 +1040,9 @@ def study_seaway(runner, outdir, quick):
              "heave (position.z) in m; yaw = psi - autopilot.heading.",
              "phase planes: roll vs rate.p, pitch vs rate.q, yaw vs rate.r (body rates, deg/s), "
              "classified by tools/phaseplane.py over the same window (seaway-phase.png).",
-             "propulsion speed-no-wind: the sail was refused by this FMU (pending); prescribed "
-             "surge speed, no wind."]
+             "propulsion speed-no-wind: the reference at prescribed surge speed in no wind. "
+             "course_kept: yaw_amplitude below 10 deg (the autopilot held the course); "
+             "speed_ratio = speed_mean / the 20 kn target."]
     write_table(outdir, "seaway", columns, rows,
                 "seaway: course keeping in quartering waves at 20 kn (paper Figs. 13-14):",
                 specs, notes, shown)

@@ -164,9 +164,8 @@ def test_failure_kinds():
 @pytest.mark.parametrize("study", SAIL_STUDIES, indirect=True)
 def test_sailing_cases(study):
     """sailing and seaway: the sail cases with and without active rake
-    control, each ok or refused; a refused one is replaced by the
-    prescribed-speed no-wind case of the same rake setting, which runs, and
-    the overshoots (sailing) or amplitudes and the pitch ratio (seaway) are
+    control, each ok or refused (with the reason); the prescribed-speed
+    no-wind reference cases of both rake settings run; the overshoots (sailing) or amplitudes and the pitch ratio (seaway) are
     finite for every case that ran."""
     name, out, stdout = study
     rows = rows_of(out, name)
@@ -177,9 +176,10 @@ def test_sailing_cases(study):
         assert r["status"] in (st.OK, st.REFUSED, st.FAILED), r
         if r["status"] == st.REFUSED:
             assert "skipped" in stdout and r["note"], r
-            fb = [x for x in rows if x["propulsion"] == "speed-no-wind"
-                  and x["rake_control"] == r["rake_control"]]
-            assert len(fb) == 1 and fb[0]["status"] == st.OK, fb
+    # the reference at prescribed speed in no wind always runs
+    ref = [x for x in rows if x["propulsion"] == "speed-no-wind"]
+    assert sorted(x["rake_control"] for x in ref) == ["false", "true"]
+    assert all(x["status"] == st.OK for x in ref), ref
     assert ran
     for r in ran:
         if name == "sailing":
