@@ -100,7 +100,11 @@
 
   <!-- Actuator limits (data.md estimates). timeConstant: estimate, the
        servo's response to small errors (0.05 s, well below the heave period
-       of about 0.8 s). -->
+       of about 0.8 s). The wing: estimate, +-90 deg instead of data.md's
+       +-25 deg: an AC45 wing turns on a ball at the mast foot and must feather
+       to the apparent wind to depower; with +-25 deg it keeps at least
+       AWA - 25 deg of angle of attack (11 deg at the paper's close reach,
+       AWA 36 deg), cannot ease, and the yacht heels and nose-dives in 30 kn. -->
   <actuators>
     <rudder>
       <min unit="deg">-35</min>
@@ -121,8 +125,8 @@
       <timeConstant unit="s">0.05</timeConstant>
     </tfoil>
     <wing>
-      <min unit="deg">-25</min>
-      <max unit="deg">25</max>
+      <min unit="deg">-90</min>
+      <max unit="deg">90</max>
       <rate unit="deg/s">20</rate>
       <timeConstant unit="s">0.05</timeConstant>
     </wing>

@@ -402,6 +402,13 @@ fc_Model *fc_ModelCreate(const fc_Config *cfg, const fc_Hull *hull, const fc_Mod
     fc_Mat3 R = fc_RotationEB(y[3], y[4], y[5]);
     double command[FC_ACT_COUNT];
     fc_ActuatorCommands(&m->cfg, &m->sw, &m->in, y, y + 6, &R, y[FC_STATE_RIDEHEIGHT], command);
+    if (def->wingController) { /* the wing starts trimmed to the apparent wind at t0 */
+        fc_Kinematics k0 = {y, y + 6, R, t0};
+        fc_ApparentWind aw = fc_ApparentWindAt(m->ce, &k0, m->in.windSpeed, m->in.windDirection);
+        const fc_Actuator *wa = &m->cfg.actuator[FC_ACT_WING];
+        double c = fc_WingCommand(&m->cfg.wingControl, &aw, y[6], m->in.speedTarget, y[3]);
+        command[FC_ACT_WING] = c < wa->min ? wa->min : (c > wa->max ? wa->max : c);
+    }
     for (int i = 0; i < FC_ACT_COUNT; i++) y[12 + i] = command[i];
 
     /* absolute tolerances: rtol times a scale per component (1 m, 1 rad, 1 m/s, 1 rad/s) x 1e-2 */

@@ -67,7 +67,7 @@ int main(void)
     in.speedTarget = 5.0;
     in.windSpeed = 8.0;
     in.windDirection = -90 * DEG; /* from starboard */
-    in.wingCommand = -60 * DEG;   /* outside the actuator's 25 deg: saturated at -25 deg */
+    in.wingCommand = -40 * DEG;   /* about 12 deg of angle of attack in this apparent wind (AWA -52 deg) */
     fc_Model *m = fc_ModelCreate(&cfg, hull, &d, &in, 0, err, sizeof err);
     CHECK_TRUE(&c, m != NULL, "%s", err);
     fc_ModelAdvance(m, 10.0);
