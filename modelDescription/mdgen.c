@@ -192,7 +192,7 @@ int main(int argc, char **argv)
     TRY(start(w, "DefaultExperiment"));
     TRY(attr(w, "startTime", "0"));
     TRY(attr(w, "stopTime", "20"));
-    TRY(attr(w, "tolerance", "1e-06"));
+    TRY(attr(w, "tolerance", "1e-04"));
     TRY(attr(w, "stepSize", "0.05"));
     TRY(end(w));
 

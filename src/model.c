@@ -50,9 +50,9 @@ fc_ModelDef fc_DefaultModelDef(void)
     fc_ModelDef d = {0};
     d.foils = FC_FOILS_NONE;
     d.hydrostatics = FC_HYDROSTATICS_NONLINEAR;
-    d.solver = FC_SOLVER_CVODE_BDF;
-    d.maxStep = 0.02;
-    d.tolerance = 1e-6;
+    d.solver = FC_SOLVER_CVODE_ADAMS;
+    d.maxStep = 0.05;
+    d.tolerance = 1e-4;
     d.propulsionMode = FC_PROPULSION_PRESCRIBED_SPEED;
     d.initialSpeed = 5.0;
     d.wavesLength = 13.45;

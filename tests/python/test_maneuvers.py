@@ -59,7 +59,7 @@ def test_script_turning_circle(fmu_path, model_description, tmp_path):
     rud = data[:, header.index("rudder.angle")]
     # rudder.command 0 before the execute (the first point at or after 20 s), +35 deg after
     assert np.all(rud[t <= 20.0 + 1e-9] == 0.0)
-    assert rud[-1] == pytest.approx(math.radians(35.0), rel=1e-9)
+    assert rud[-1] == pytest.approx(math.radians(35.0), abs=1e-5)  # settled to the solver tolerance
     if math.isfinite(m["heading_change"] or math.nan) and m["heading_change"] >= 720.0:
         assert mv.relative_heading_deg(data[:, header.index("attitude.yaw")], 400)[-1] >= 720
     else:  # no 720 deg: the run went to the default stop time t_e + 300 s
