@@ -15,6 +15,7 @@ endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 option(FC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(FC_TSAN "Build with ThreadSanitizer (for the parallel-instances test)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Werror)
 # POSIX interfaces (dlopen, mkdtemp, pthreads, clock_gettime) in strict C11 mode.
@@ -22,6 +23,10 @@ add_compile_definitions(_POSIX_C_SOURCE=200809L)
 if(FC_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(FC_TSAN)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
 endif()
 
 find_package(LibXml2 REQUIRED)

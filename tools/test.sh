@@ -29,4 +29,17 @@ if [ -z "${FC_NO_SANITIZERS:-}" ] && [ "$#" -eq 0 ]; then
     status=1
   fi
 fi
+if [ -z "${FC_NO_SANITIZERS:-}" ] && [ "$#" -eq 0 ]; then
+  TSAN_BUILD="$ROOT/build-tsan"
+  echo "test: two instances in parallel threads under ThreadSanitizer ($TSAN_BUILD)"
+  if "$CMAKE" -S "$ROOT" -B "$TSAN_BUILD" -DFC_TSAN=ON -DCMAKE_BUILD_TYPE=Debug > "$ROOT/build-tsan.log" 2>&1 &&
+     "$CMAKE" --build "$TSAN_BUILD" -j2 --target test_parallel fmu_package >> "$ROOT/build-tsan.log" 2>&1; then
+    TSAN_OPTIONS="halt_on_error=1 suppressions=$ROOT/tests/fmu/tsan.supp" "$CTEST" --test-dir "$TSAN_BUILD" --output-on-failure -R '^fmu\.test_parallel$' ||
+      status=$?
+  else
+    echo "test: the ThreadSanitizer build failed (log: build-tsan.log)" >&2
+    tail -n 30 "$ROOT/build-tsan.log" >&2
+    status=1
+  fi
+fi
 exit "$status"
