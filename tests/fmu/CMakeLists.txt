@@ -179,3 +179,22 @@ fc_cli_test(waves_bad_height --fail "--wave-height expects a finite number, got 
   -- ${FOILCAT} waves --wave-height x)
 fc_cli_test(waves_bad_settle --fail "--stop-time 20 must be after the settling time 30"
   -- ${FOILCAT} waves --stop-time 20)
+
+# 100 load / instantiate / simulate / free / dlclose cycles under valgrind:
+# no error, no definite or indirect leak (libxml2's parser globals, set up once
+# and kept for the process as libxml2 documents, are "still reachable").
+find_program(FC_VALGRIND valgrind)
+add_executable(test_cycles test_cycles.c)
+target_link_libraries(test_cycles PRIVATE fcm_fmutest m)
+if(TARGET fmu_package)
+  add_dependencies(test_cycles fmu_package)
+endif()
+if(FC_VALGRIND AND NOT FC_SANITIZE AND NOT FC_TSAN)
+  add_test(NAME fmu.valgrind_cycles
+           COMMAND ${FC_VALGRIND} --error-exitcode=3 --leak-check=full --errors-for-leak-kinds=definite,indirect
+                   --show-leak-kinds=definite,indirect --quiet $<TARGET_FILE:test_cycles> ${FC_FMU_PATH} 100)
+  set_tests_properties(fmu.valgrind_cycles PROPERTIES TIMEOUT 900 LABELS fmu)
+else()
+  add_test(NAME fmu.cycles COMMAND test_cycles ${FC_FMU_PATH} 100)
+  set_tests_properties(fmu.cycles PROPERTIES TIMEOUT 300 LABELS fmu)
+endif()
