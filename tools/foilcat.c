@@ -258,6 +258,27 @@ typedef struct {
     double approach;     /* t_e, s */
 } fcm_maneuver_args;
 
+/* Predicates of option values, and the rule each states in messages. */
+static int fcm_positive(double v) { return v > 0.0; }
+static int fcm_not_negative(double v) { return v >= 0.0; }
+static int fcm_heading_range(double v) { return v > 0.0 && v <= 90.0; }
+static int fcm_direction_range(double v) { return fabs(v) <= 360.0; }
+
+/* Reads option `name`, when given, into *value; a value that is not a number
+ * or fails `valid` is an error "NAME RULE, got 'TEXT'". */
+static int fcm_checked_option(const fcm_options *o, const char *name, double *value, int (*valid)(double),
+                              const char *rule, char *err, size_t errlen)
+{
+    const char *text = fcm_extra_value(o, name);
+    if (text == NULL) return 0;
+    if (fcm_number(text, name, value, err, errlen) != 0) return -1;
+    if (!valid(*value)) {
+        fcm_seterr(err, errlen, "%s %s, got '%s'", name, rule, text);
+        return -1;
+    }
+    return 0;
+}
+
 static int fcm_maneuver_read(const fcm_context *ctx, int zigzag, fcm_maneuver_args *m, char *err,
                              size_t errlen)
 {
@@ -278,23 +299,11 @@ static int fcm_maneuver_read(const fcm_context *ctx, int zigzag, fcm_maneuver_ar
         fcm_seterr(err, errlen, "--rudder must be within -90..90 deg, got '%s'", text);
         return -1;
     }
-    text = fcm_extra_value(o, "--heading");
-    if (text != NULL) {
-        if (fcm_number(text, "--heading", &m->heading_deg, err, errlen) != 0) return -1;
-        if (!(m->heading_deg > 0.0 && m->heading_deg <= 90.0)) {
-            fcm_seterr(err, errlen, "--heading must be above 0 and at most 90 deg, got '%s'",
-                       text);
-            return -1;
-        }
-    }
-    text = fcm_extra_value(o, "--approach");
-    if (text != NULL) {
-        if (fcm_number(text, "--approach", &m->approach, err, errlen) != 0) return -1;
-        if (!(m->approach >= 0.0)) {
-            fcm_seterr(err, errlen, "--approach must not be negative, got '%s'", text);
-            return -1;
-        }
-    }
+    if (fcm_checked_option(o, "--heading", &m->heading_deg, fcm_heading_range,
+                           "must be above 0 and at most 90 deg", err, errlen) != 0 ||
+        fcm_checked_option(o, "--approach", &m->approach, fcm_not_negative, "must not be negative", err,
+                           errlen) != 0)
+        return -1;
     return 0;
 }
 
@@ -532,39 +541,13 @@ static int fcm_waves_read(const fcm_context *ctx, fcm_waves_args *w, char *err, 
     w->height = FCM_WAVES_HEIGHT;
     w->direction_deg = FCM_WAVES_DIRECTION;
     w->settle = FCM_WAVES_SETTLE;
-    const char *text = fcm_extra_value(o, "--wave-length");
-    if (text != NULL) {
-        if (fcm_number(text, "--wave-length", &w->length, err, errlen) != 0) return -1;
-        if (!(w->length > 0.0)) {
-            fcm_seterr(err, errlen, "--wave-length must be positive, got '%s'", text);
-            return -1;
-        }
-    }
-    text = fcm_extra_value(o, "--wave-height");
-    if (text != NULL) {
-        if (fcm_number(text, "--wave-height", &w->height, err, errlen) != 0) return -1;
-        if (!(w->height >= 0.0)) {
-            fcm_seterr(err, errlen, "--wave-height must not be negative, got '%s'", text);
-            return -1;
-        }
-    }
-    text = fcm_extra_value(o, "--wave-direction");
-    if (text != NULL) {
-        if (fcm_number(text, "--wave-direction", &w->direction_deg, err, errlen) != 0) return -1;
-        if (!(fabs(w->direction_deg) <= 360.0)) {
-            fcm_seterr(err, errlen, "--wave-direction must be within -360..360 deg, got '%s'",
-                       text);
-            return -1;
-        }
-    }
-    text = fcm_extra_value(o, "--settle");
-    if (text != NULL) {
-        if (fcm_number(text, "--settle", &w->settle, err, errlen) != 0) return -1;
-        if (!(w->settle >= 0.0)) {
-            fcm_seterr(err, errlen, "--settle must not be negative, got '%s'", text);
-            return -1;
-        }
-    }
+    if (fcm_checked_option(o, "--wave-length", &w->length, fcm_positive, "must be positive", err, errlen) != 0 ||
+        fcm_checked_option(o, "--wave-height", &w->height, fcm_not_negative, "must not be negative", err,
+                           errlen) != 0 ||
+        fcm_checked_option(o, "--wave-direction", &w->direction_deg, fcm_direction_range,
+                           "must be within -360..360 deg", err, errlen) != 0 ||
+        fcm_checked_option(o, "--settle", &w->settle, fcm_not_negative, "must not be negative", err, errlen) != 0)
+        return -1;
     return 0;
 }
 
