@@ -7,13 +7,8 @@
 #include <stdlib.h>
 
 #include "metrics.h"
+#include "metrics_check.h"
 
-static void check_at(int *failures, int cond, const char *what, double got, double want)
-{
-    printf("%s %s: got %.12g, want %.12g\n", cond ? "ok  " : "FAIL", what, got, want);
-    if (!cond) (*failures)++;
-}
-#define check(...) check_at(&failures, __VA_ARGS__)
 
 int main(void)
 {
