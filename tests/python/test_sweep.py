@@ -1,0 +1,327 @@
+"""The sweep runner tools/sweep.py (docs/sweeps.md; issue 8 points 2 and 3).
+
+(i) its metrics are those of the C master (`foilcat turning-circle|zigzag
+--json`) for the same cases, on a LocalCluster; (ii) the same through a
+scheduler and a worker started by hand (`dask scheduler`, `dask worker` on
+127.0.0.1); (iii) a failing case (fmi2Discard, a refused value) is a row
+with its status and error, the others run; (iv) a bad sweep file gives an
+error naming the file and the key; (v) the two examples run (reduced: a few
+cases, a shorter stop time), and the turning example is the case list of the
+foil studies' turning sweep (tools/studies.py).
+
+Run as its own ctest test (python.sweep), beside python.fmpy."""
+
+import json
+import math
+import os
+import pathlib
+import signal
+import subprocess
+import sys
+import time
+
+import pytest
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+SCRIPT = ROOT / "tools" / "sweep.py"
+BIN = pathlib.Path(sys.executable).parent
+sys.path.insert(0, str(ROOT / "tools"))
+import studies  # noqa: E402
+import sweep as sw  # noqa: E402
+
+# Metrics found by interpolating an event (a crossing, an extremum, a fit over
+# the samples of a window): the same arithmetic on the same samples in C and
+# in Python, so equal to the last bits or nearly.
+EXACT_REL = 1e-12
+# Time averages over the steady turn: the master integrates between the
+# interpolated window limits, tools/maneuvers.py over the samples inside them
+# (docs/sweeps.md); they agree to about 1e-3 relative (1e-6 absolute for
+# values near zero), not to the last bit.
+MEANS = {"speed_loss", "roll_mean", "pitch_mean", "heave_mean"}
+MEAN_REL, MEAN_ABS = 2e-3, 1e-5
+
+# bare hull and L-foils turning circles, zigzags 20/10 and 20/20; stop times
+# cut to what the metrics need (720 deg of turn at these speeds takes < 60 s)
+CASES_TOML = """
+title = "master comparison"
+[grid]
+stop_time = 80.0
+[[cases]]
+maneuver = "turning-circle"
+speed = [5.0, 8.0407]
+[[cases]]
+maneuver = "turning-circle"
+foils = "L"
+speed = 8.0407
+set = { "foil.controller" = true, "tfoil.controller" = true }
+[[cases]]
+maneuver = "zigzag"
+speed = 7.717
+heading = [10.0, 20.0]
+"""
+
+
+def run(args, timeout=180, env=None, check=True):
+    cmd = [sys.executable, str(SCRIPT)] + [str(a) for a in args]
+    r = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout, env=env)
+    if check:
+        assert r.returncode == 0, f"{' '.join(cmd)}\nstdout: {r.stdout}\nstderr: {r.stderr}"
+    return r
+
+
+def num(text):
+    return math.nan if text in ("", "nan") else float(text)
+
+
+@pytest.fixture(scope="session")
+def cases_file(tmp_path_factory):
+    p = tmp_path_factory.mktemp("sweep") / "cases.toml"
+    p.write_text(CASES_TOML)
+    return p
+
+
+@pytest.fixture(scope="session")
+def master_results(cases_file, master_path, fmu_path):
+    """{case: the master's metrics} of the cases of CASES_TOML."""
+    sweep = sw.load_sweep(cases_file, fmu_path)
+    assert len(sweep["cases"]) == 5
+    out = {}
+    for c in sweep["cases"]:
+        cmd = [master_path] + sw.master_args(c) + ["--fmu", fmu_path, "--json"]
+        r = subprocess.run(cmd, capture_output=True, text=True, timeout=120)
+        assert r.returncode == 0, f"{' '.join(cmd)}\n{r.stderr}"
+        out[c["case"]] = json.loads(r.stdout)
+    return out
+
+
+def compare(table, master_results):
+    """Every metric of every row against the master's; returns the number of
+    finite values compared."""
+    rows = sw.read_table(table)
+    assert sorted(int(r["case"]) for r in rows) == sorted(master_results)
+    compared = 0
+    for r in rows:
+        assert r["status"] == "ok", r
+        m = master_results[int(r["case"])]
+        for key in sw.METRICS[r["maneuver"]]:
+            if key in ("fn", "reversal_times"):
+                continue
+            a = m.get("speed" if key == "U0" else key)
+            a = math.nan if a is None else float(a)
+            b = num(r[key])
+            where = f"case {r['case']} ({r['maneuver']}) {key}: master {a!r}, sweep {b!r}"
+            if math.isnan(a) or math.isnan(b):
+                assert math.isnan(a) and math.isnan(b), where
+                continue
+            if key in MEANS:
+                assert abs(a - b) <= MEAN_REL * abs(a) + MEAN_ABS, where
+            else:
+                assert abs(a - b) <= EXACT_REL * max(abs(a), 1.0), where
+            compared += 1
+        if r["maneuver"] == "zigzag":  # the master's JSON has no reversal times
+            assert len(r["reversal_times"].split()) >= 4, r
+    # the turning circles have all their metrics, the zigzags their overshoots
+    assert compared >= 3 * 20 + 2 * 8
+    return rows
+
+
+def test_local_cluster_matches_master(cases_file, master_results, fmu_path, tmp_path):
+    out = tmp_path / "local.csv"
+    r = run([cases_file, "--fmu", fmu_path, "--workers", 2, "--out", out])
+    rows = compare(out, master_results)
+    # the parameters are in the table as the file gave them
+    row = next(r for r in rows if r["foils"] == "L")
+    assert row["foil.controller"] == "true" and row["speed"] == "8.0407"
+    assert {r["heading"] for r in rows if r["maneuver"] == "turning-circle"} == {""}
+    assert "5 ok" in r.stderr and "5/5" in r.stderr  # summary and progress bar
+
+
+def _wait_for(path, proc, what, timeout=60):
+    t0 = time.monotonic()
+    while not path.exists() or not path.read_text().strip():
+        assert proc.poll() is None, f"{what} exited early ({proc.returncode})"
+        assert time.monotonic() - t0 < timeout, f"{what} did not start in {timeout} s"
+        time.sleep(0.1)
+
+
+def _stop(proc, what, log):
+    if proc.poll() is None:
+        proc.send_signal(signal.SIGTERM)
+        try:
+            proc.wait(timeout=30)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+            proc.wait()
+            pytest.fail(f"{what} did not stop on SIGTERM within 30 s\n{log.read_text()}")
+    return proc.returncode
+
+
+def test_scheduler_by_hand_matches_master(cases_file, master_results, fmu_path, tmp_path):
+    """`dask scheduler` on 127.0.0.1 with a port the system picks (port 0;
+    the address read back from --scheduler-file), one `dask worker` with
+    one thread, both started in an empty folder without the project on
+    their Python path; the sweep goes there with --scheduler, then with
+    --ship-fmu; both are stopped with SIGTERM and must exit cleanly."""
+    env = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}
+    sched_file = tmp_path / "scheduler.json"
+    work = tmp_path / "cwd"
+    work.mkdir()
+    slog, wlog = tmp_path / "scheduler.log", tmp_path / "worker.log"
+    with open(slog, "w") as so:
+        sched = subprocess.Popen([str(BIN / "dask"), "scheduler", "--host", "127.0.0.1",
+                                  "--port", "0", "--no-dashboard", "--scheduler-file",
+                                  str(sched_file)], cwd=work, env=env, stdout=so,
+                                 stderr=subprocess.STDOUT)
+    worker = None
+    try:
+        _wait_for(sched_file, sched, "dask scheduler")
+        address = json.loads(sched_file.read_text())["address"]
+        assert address.startswith("tcp://127.0.0.1:"), address
+        with open(wlog, "w") as wo:
+            worker = subprocess.Popen([str(BIN / "dask"), "worker", address, "--nthreads", "1",
+                                       "--no-nanny", "--no-dashboard", "--local-directory",
+                                       str(tmp_path / "worker-space")], cwd=work, env=env,
+                                      stdout=wo, stderr=subprocess.STDOUT)
+        out = tmp_path / "remote.csv"
+        run([cases_file, "--fmu", fmu_path, "--scheduler", address, "--out", out,
+             "--no-progress"], env=env)
+        compare(out, master_results)
+        # the FMU's bytes instead of its path: the same metrics
+        out2 = tmp_path / "shipped.csv"
+        run([cases_file, "--fmu", fmu_path, "--scheduler", address, "--ship-fmu", "--out",
+             out2, "--no-progress"], env=env)
+        compare(out2, master_results)
+    finally:
+        rc_w = _stop(worker, "dask worker", wlog) if worker is not None else 0
+        rc_s = _stop(sched, "dask scheduler", slog)
+    assert rc_w == 0, wlog.read_text()
+    assert rc_s == 0, slog.read_text()
+
+
+def test_failing_cases_are_rows(fmu_path, tmp_path):
+    """L-foils with the ride-height controller at 25 m/s pitch-pole
+    (fmi2Discard during the run: "failed"); a set point outside the
+    variable's range is refused by fmi2SetReal ("refused"); the bare hull
+    case between them runs."""
+    f = tmp_path / "failing.toml"
+    f.write_text("""
+[grid]
+maneuver = "turning-circle"
+stop_time = 40.0
+[[cases]]
+foils = "L"
+speed = 25.0
+set = { "foil.controller" = true }
+[[cases]]
+speed = 5.0
+[[cases]]
+set = { "autopilot.rideHeight" = 10.0 }
+""")
+    out = tmp_path / "failing.csv"
+    r = run([f, "--fmu", fmu_path, "--workers", 2, "--out", out])
+    rows = {int(x["case"]): x for x in sw.read_table(out)}
+    assert [rows[i]["status"] for i in range(3)] == ["failed", "ok", "refused"], rows
+    assert "fmi2DoStep" in rows[0]["error"] and "discard" in rows[0]["error"]
+    assert "autopilot.rideHeight=10.0" in rows[2]["error"] and "fmi2SetReal" in rows[2]["error"]
+    assert rows[1]["error"] == "" and math.isfinite(num(rows[1]["advance"]))
+    assert rows[0]["advance"] == "nan" or rows[0]["advance"] == ""
+    assert "1 failed, 1 ok, 1 refused" in r.stderr
+
+
+BAD = [
+    ("speeed = 5\n", "unknown key 'speeed'"),
+    ('[grid]\nmaneuver = "turning-circle"\nspeeed = 5\n', "grid: unknown key 'speeed'"),
+    ('[grid]\nmaneuver = "spiral"\n', "grid.maneuver: expected one of turning-circle, zigzag"),
+    ('[grid]\nmaneuver = "zigzag"\nfoils = ["L", "T"]\n', "grid.foils: expected one of none"),
+    ('[grid]\nmaneuver = "zigzag"\nspeed = []\n', "grid.speed: empty list"),
+    ('[grid]\nmaneuver = "zigzag"\nspeed = "fast"\n', "grid.speed: expected a finite number"),
+    ('[grid]\nmaneuver = "zigzag"\nstep = 0\n', "grid.step: must be positive"),
+    ('[grid]\nmaneuver = "zigzag"\n[grid.set]\n"no.such" = 1\n',
+     'grid.set."no.such": the FMU has no variable \'no.such\''),
+    ('[grid]\nmaneuver = "zigzag"\n[grid.set]\n"foil.controller" = 1\n',
+     'grid.set."foil.controller": a Boolean variable, got 1'),
+    ('[grid]\nmaneuver = "zigzag"\n[grid.set]\n"propulsion.mode" = 1.5\n',
+     'grid.set."propulsion.mode": an Integer variable, got 1.5'),
+    ("[grid]\nspeed = 5\n", "no maneuver"),
+    ('[grid]\nspeed = 5\n[[cases]]\nmaneuver = "zigzag"\n[[cases]]\nrudder = 3\n',
+     "cases[1]: no maneuver"),
+    ('[[cases]]\nmaneuver = "zigzag"\nfoil = "L"\n', "cases[0]: unknown key 'foil'"),
+    ('[grid\nmaneuver = "zigzag"\n', "not valid TOML"),
+    ('fmu = "nowhere.fmu"\n[grid]\nmaneuver = "zigzag"\n', "fmu: FMU not found"),
+]
+
+
+@pytest.mark.parametrize("text,message", BAD, ids=[m.split(":")[0][:30] for _, m in BAD])
+def test_bad_sweep_file(text, message, tmp_path, fmu_path):
+    f = tmp_path / "bad.toml"
+    f.write_text(text)
+    use_fmu = None if "fmu =" in text else fmu_path
+    with pytest.raises(sw.SweepFileError) as e:
+        sw.load_sweep(f, use_fmu)
+    assert str(e.value).startswith(f"{f}: "), str(e.value)
+    assert message in str(e.value), str(e.value)
+
+
+def test_bad_sweep_file_command_line(tmp_path, fmu_path):
+    f = tmp_path / "bad.toml"
+    f.write_text('[grid]\nmaneuver = "turning-circle"\n[grid.set]\n"rudder.gain" = 2\n')
+    r = run([f, "--fmu", fmu_path], check=False)
+    assert r.returncode == 2 and r.stdout == ""
+    assert f'sweep: {f}: grid.set."rudder.gain": the FMU has no variable' in r.stderr
+    r = run([tmp_path / "missing.toml", "--fmu", fmu_path], check=False)
+    assert r.returncode == 2 and f"{tmp_path / 'missing.toml'}: cannot read" in r.stderr
+    r = run([ROOT / "examples" / "turning-sweep.toml", "--fmu", fmu_path, "--filter",
+             "sped=5"], check=False)
+    assert r.returncode == 2 and "--filter sped: not a parameter" in r.stderr
+    try:
+        import pyarrow  # noqa: F401
+    except ImportError:
+        r = run([ROOT / "examples" / "turning-sweep.toml", "--fmu", fmu_path, "--out",
+                 tmp_path / "t.parquet"], check=False)
+        assert r.returncode == 2 and "Parquet needs pyarrow" in r.stderr
+
+
+def _master_case(args):
+    """foils, speed, rudder and the --set values of a master command line,
+    with the maneuver set-up's propulsion.mode 2 made explicit."""
+    d = dict(foils="none", set={"propulsion.mode": "2"})
+    it = iter(args[1:])
+    for a in it:
+        v = next(it)
+        if a == "--set":
+            n, x = v.split("=", 1)
+            d["set"][n] = x
+        else:
+            d[a.lstrip("-")] = float(v) if a in ("--speed", "--rudder") else v
+    return args[0], d["foils"], d["speed"], d["rudder"], tuple(sorted(d["set"].items()))
+
+
+def test_turning_example_is_the_foil_study(fmu_path):
+    """examples/turning-sweep.toml has the 48 cases of tools/studies.py's
+    turning sweep (bare, L, V x 8 speeds x 2 propulsions), the same master
+    settings each."""
+    sweep = sw.load_sweep(ROOT / "examples" / "turning-sweep.toml", fmu_path)
+    mine = sorted(_master_case(sw.master_args(c)) for c in sweep["cases"])
+    theirs = sorted(_master_case(c.args) for c in studies.turning_cases(studies.FN_FULL))
+    assert len(mine) == 48 and mine == theirs
+    assert all(c["stop_time"] == 320.0 and c["approach"] == 20.0 and c["step"] == 0.05
+               for c in sweep["cases"])
+
+
+@pytest.mark.parametrize("example,filters,n_cases", [
+    ("turning-sweep.toml", ["--filter", "speed=8.0407", "--filter", "propulsion.mode=1"], 3),
+    ("ride-height-study.toml", ["--filter", "speed=8.0407", "--filter",
+                                "autopilot.rideHeight=2.35"], 2),
+])
+def test_examples_run(example, filters, n_cases, fmu_path, tmp_path):
+    """The documented command, reduced to a few cases and 60 s runs."""
+    out = tmp_path / "out.csv"
+    r = run([ROOT / "examples" / example, "--fmu", fmu_path, "--workers", 2, "--stop-time", 60,
+             "--out", out] + filters)
+    rows = sw.read_table(out)
+    assert len(rows) == n_cases, r.stderr
+    assert all(x["status"] == "ok" for x in rows), rows
+    assert all(math.isfinite(num(x["heading_change"])) for x in rows)
+    if example == "ride-height-study.toml":
+        assert {x["maneuver"] for x in rows} == {"turning-circle", "zigzag"}
+        assert {x["rudder"] for x in rows} == {"35.0", "20.0"}

@@ -1,0 +1,607 @@
+#!/usr/bin/env python3
+"""Parameter sweeps of the foilcat FMU with fmpy on Dask (docs/sweeps.md).
+
+    .venv/bin/python tools/sweep.py SWEEP.toml [--out TABLE.csv] [--scheduler tcp://HOST:PORT]
+        [--workers N] [--fmu PATH] [--ship-fmu] [--filter KEY=VALUE ...] [--limit N]
+        [--stop-time S] [--dry-run] [--no-progress]
+
+SWEEP.toml (TOML, read with the standard library's tomllib) names the
+maneuver(s) and a grid of parameters; the runner makes the Cartesian product
+of the grid's lists (and of each [[cases]] entry merged into the grid), and
+runs every case as one Dask task: the maneuver of tools/maneuvers.py driven
+through fmpy (the same procedure and metrics as the C master's
+`foilcat turning-circle` / `foilcat zigzag`, docs/maneuvers.md). Keys:
+
+    title = "..."                      # optional, printed
+    fmu = "../build/FoilingCatamaran.fmu"   # optional, relative to this file
+    [grid]                             # a value or a list of values each
+    maneuver = ["turning-circle", "zigzag"]
+    foils = ["none", "L", "V"]
+    speed = [5.0, 8.0]                 # U0, m/s (initial.speed = autopilot.speed)
+    rudder = 35.0                      # deg (default 35 turning circle, 20 zigzag)
+    heading = 20.0                     # deg, the zigzag's checking heading (default 20)
+    approach = 20.0                    # s, execute time t_e
+    step = 0.05                        # s, communication step
+    stop_time = 320.0                  # s (default t_e + 300 / t_e + 200)
+    [grid.set]                         # any FMU variable by name, as the master's --set
+    "propulsion.mode" = [1, 2]
+    [[cases]]                          # optional: each entry is merged into the grid
+    foils = "L"
+    set = { "foil.controller" = true }
+
+Without --scheduler a distributed.LocalCluster runs the cases (one worker
+process per core, one thread each: every fmpy instance in its own process);
+with --scheduler the sweep goes to a running Dask scheduler (`dask scheduler`,
+`dask worker`). The workers read the FMU from its path (a shared file system);
+--ship-fmu sends its bytes to the workers instead, which write it to their
+temporary folder once. The results are one table, one row per case: the
+parameters, `status` (ok, refused: the FMU did not accept the configuration,
+failed: the simulation stopped, e.g. fmi2Discard, or the worker died), `error`,
+`wall_time`, and every metric. CSV (NaN as "nan", empty when not applicable),
+Parquet for an --out ending in .parquet when pyarrow is installed. A progress
+bar goes to stderr. Exit status: 0 when the table is written, 1 when the
+cluster cannot be reached, 2 for a bad sweep file or command line.
+"""
+
+import argparse
+import csv
+import hashlib
+import io
+import itertools
+import json
+import math
+import os
+import pathlib
+import sys
+import tempfile
+import time
+import tomllib
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import maneuvers as mv  # noqa: E402
+
+NAN = float("nan")
+MANEUVERS = ("turning-circle", "zigzag")
+FOILS = {"none": 0, "L": 1, "V": 2}
+# the parameters of a case, in the table's column order
+PARAMS = ("maneuver", "foils", "speed", "rudder", "heading", "approach", "step", "stop_time")
+NUMBERS = ("speed", "rudder", "heading", "approach", "step", "stop_time")
+DEFAULTS = dict(foils="none", speed=5.0, approach=mv.APPROACH, step=mv.STEP)
+RUDDER_DEFAULT = {"turning-circle": 35.0, "zigzag": 20.0}
+HEADING_DEFAULT = 20.0
+USES_HEADING = {"zigzag"}
+TOP_KEYS = ("title", "fmu", "grid", "cases")
+# metric columns: the names of tools/maneuvers.py, except its `speed` (the
+# speed measured at the execute), which is `U0` here beside the parameter
+METRICS = {
+    "turning-circle": ("U0", "fn", "execute_time") + mv.TURNING_KEYS,
+    "zigzag": ("U0", "fn", "execute_time") + mv.ZIGZAG_KEYS + ("reversal_times",),
+}
+OK, REFUSED, FAILED = "ok", "refused", "failed"
+
+
+class SweepFileError(ValueError):
+    """A sweep file that cannot be run; the message names the file and the key."""
+
+
+# ---------------------------------------------------------------------------
+# the sweep file
+
+
+def _is_number(v):
+    return isinstance(v, (int, float)) and not isinstance(v, bool)
+
+
+def _check_param(where, key, v):
+    if key == "maneuver":
+        if v not in MANEUVERS:
+            raise SweepFileError(f"{where}: expected one of {', '.join(MANEUVERS)}, got {v!r}")
+        return v
+    if key == "foils":
+        if v not in FOILS:
+            raise SweepFileError(f"{where}: expected one of none, L, V, got {v!r}")
+        return v
+    if not _is_number(v) or not math.isfinite(float(v)):
+        raise SweepFileError(f"{where}: expected a finite number, got {v!r}")
+    v = float(v)
+    if key in ("step", "stop_time") and not v > 0.0:
+        raise SweepFileError(f"{where}: must be positive, got {v!r}")
+    if key in ("speed", "approach") and v < 0.0:
+        raise SweepFileError(f"{where}: must not be negative, got {v!r}")
+    return v
+
+
+def _values(where, v):
+    """A grid entry: a value or a non-empty list of values."""
+    if isinstance(v, list):
+        if not v:
+            raise SweepFileError(f"{where}: empty list")
+        return v
+    if isinstance(v, dict):
+        raise SweepFileError(f"{where}: expected a value or a list of values, got a table")
+    return [v]
+
+
+def _check_set_value(where, name, v, variables):
+    if name not in variables:
+        raise SweepFileError(f"{where}: the FMU has no variable '{name}' (see "
+                             f"modelDescription.xml)")
+    if isinstance(v, (list, dict)):
+        raise SweepFileError(f"{where}: expected a value, got {type(v).__name__}")
+    type_ = variables[name]
+    if (type_ == "Boolean") != isinstance(v, bool) or (type_ == "String") != isinstance(v, str):
+        raise SweepFileError(f"{where}: a {type_} variable, got {v!r}")
+    if type_ in ("Integer", "Enumeration") and not isinstance(v, int):
+        raise SweepFileError(f"{where}: an {type_} variable, got {v!r}")
+    return v
+
+
+def _param_table(where, table, variables, allow_lists):
+    """{key: [values]} and {variable: [values]} of a [grid] or [[cases]] table."""
+    if not isinstance(table, dict):
+        raise SweepFileError(f"{where}: expected a table")
+    params, sets = {}, {}
+    for key, v in table.items():
+        if key == "set":
+            if not isinstance(v, dict):
+                raise SweepFileError(f"{where}.set: expected a table of FMU variables")
+            for name, vv in v.items():
+                w = f'{where}.set."{name}"'
+                vals = _values(w, vv) if allow_lists else [vv]
+                sets[name] = [_check_set_value(w, name, x, variables) for x in vals]
+            continue
+        if key not in PARAMS:
+            raise SweepFileError(f"{where}: unknown key '{key}' (known: {', '.join(PARAMS)}, "
+                                 f"set)")
+        vals = _values(f"{where}.{key}", v) if allow_lists else [v]
+        params[key] = [_check_param(f"{where}.{key}", key, x) for x in vals]
+    return params, sets
+
+
+def fmu_variables(fmu):
+    """{name: type} of the FMU's model variables."""
+    from fmpy import read_model_description
+
+    md = read_model_description(fmu)
+    return {v.name: v.type for v in md.modelVariables}
+
+
+def load_sweep(path, fmu=None):
+    """Reads and checks a sweep file. Returns dict(title, fmu, cases): the
+    FMU's absolute path (`fmu` overrides the file's) and the list of cases
+    (dicts: the parameters and `set`, a list of (name, value)). Raises
+    SweepFileError naming the file and the key."""
+    path = pathlib.Path(path)
+    try:
+        with open(path, "rb") as f:
+            doc = tomllib.load(f)
+    except OSError as e:
+        raise SweepFileError(f"{path}: cannot read: {e.strerror or e}") from None
+    except tomllib.TOMLDecodeError as e:
+        raise SweepFileError(f"{path}: not valid TOML: {e}") from None
+    for key in doc:
+        if key not in TOP_KEYS:
+            raise SweepFileError(f"{path}: unknown key '{key}' (known: {', '.join(TOP_KEYS)}; "
+                                 f"parameters go under [grid] or [[cases]])")
+    title = doc.get("title", path.stem)
+    if not isinstance(title, str):
+        raise SweepFileError(f"{path}: title: expected a string")
+    if fmu is None and "fmu" in doc:
+        if not isinstance(doc["fmu"], str) or not doc["fmu"]:
+            raise SweepFileError(f"{path}: fmu: expected a file name")
+        fmu = str((path.parent / doc["fmu"]).resolve())
+    fmu = os.path.abspath(fmu or mv.default_fmu())
+    if not os.path.isfile(fmu):
+        raise SweepFileError(f"{path}: fmu: FMU not found: {fmu} (build it with tools/setup.sh, "
+                             f"or give --fmu)")
+    try:
+        variables = fmu_variables(fmu)
+    except Exception as e:
+        raise SweepFileError(f"{path}: fmu: cannot read the model description of {fmu}: {e}") \
+            from None
+
+    grid, grid_set = _param_table(f"{path}: grid", doc.get("grid", {}), variables, True)
+    entries = doc.get("cases", [{}])
+    if not isinstance(entries, list) or not all(isinstance(e, dict) for e in entries):
+        raise SweepFileError(f"{path}: cases: expected an array of tables ([[cases]])")
+    if not entries:
+        raise SweepFileError(f"{path}: cases: empty array")
+    cases, seen = [], set()
+    for j, entry in enumerate(entries):
+        where = f"{path}: cases[{j}]"
+        params, sets = _param_table(where, entry, variables, True)
+        p = dict(grid, **params)
+        s = dict(grid_set, **sets)
+        if "maneuver" not in p:
+            raise SweepFileError(f"{where if 'cases' in doc else path}: no maneuver (give "
+                                 f"grid.maneuver, one of {', '.join(MANEUVERS)})")
+        keys = [k for k in PARAMS if k in p] + [("set", n) for n in s]
+        lists = [p[k] if isinstance(k, str) else s[k[1]] for k in keys]
+        for combo in itertools.product(*lists):
+            case = make_case({k: v for k, v in zip(keys, combo) if isinstance(k, str)},
+                             [(k[1], v) for k, v in zip(keys, combo) if not isinstance(k, str)])
+            ident = json.dumps([case[k] for k in PARAMS] + [list(x) for x in case["set"]])
+            if ident in seen:  # e.g. a heading grid under a turning circle
+                continue
+            seen.add(ident)
+            cases.append(case)
+    for i, c in enumerate(cases):
+        c["case"] = i
+    return dict(title=title, fmu=fmu, cases=cases, path=str(path))
+
+
+def make_case(params, sets):
+    """A complete case: defaults filled in, the parameters a maneuver does not
+    use set to None, the stop time made explicit."""
+    c = dict(DEFAULTS, **params)
+    m = c["maneuver"]
+    c["rudder"] = float(c.get("rudder", RUDDER_DEFAULT[m]))
+    c["heading"] = float(c.get("heading", HEADING_DEFAULT)) if m in USES_HEADING else None
+    for k in ("speed", "approach", "step"):
+        c[k] = float(c[k])
+    if c.get("stop_time") is None:
+        c["stop_time"] = c["approach"] + (mv.TURN_EXTRA if m == "turning-circle"
+                                          else mv.ZIGZAG_EXTRA)
+    c["set"] = list(sets)
+    return c
+
+
+def set_text(v):
+    """The --set text of a TOML value."""
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    if isinstance(v, float):
+        return repr(v)
+    return str(v)
+
+
+def master_args(case):
+    """The C master's command line (after the program) for the same case."""
+    a = [case["maneuver"], "--foils", case["foils"], "--speed", repr(case["speed"]),
+         "--rudder", repr(case["rudder"])]
+    if case["heading"] is not None:
+        a += ["--heading", repr(case["heading"])]
+    a += ["--approach", repr(case["approach"]), "--step", repr(case["step"]),
+          "--stop-time", repr(case["stop_time"])]
+    for name, v in case["set"]:
+        a += ["--set", f"{name}={set_text(v)}"]
+    return a
+
+
+def select(cases, filters=(), limit=None):
+    """The cases whose parameters match every KEY=VALUE filter (numbers
+    compared as numbers; `set` variables by their name), the first `limit`."""
+    out = []
+    for c in cases:
+        ok = True
+        for key, want in filters:
+            have = dict(c["set"]).get(key, c.get(key, "\0missing"))
+            if isinstance(have, bool) or not _is_number(have):
+                ok = ok and set_text(have) == want
+            else:
+                try:
+                    ok = ok and float(have) == float(want)
+                except ValueError:
+                    ok = False
+        if ok:
+            out.append(c)
+    return out if limit is None else out[:limit]
+
+
+# ---------------------------------------------------------------------------
+# one case (runs on a worker)
+
+
+def local_fmu(ref):
+    """The worker's path to the FMU: `ref` is a path (shared file system) or
+    ("fmu-bytes", sha256, bytes) from --ship-fmu, written once per worker
+    machine to its temporary folder."""
+    if isinstance(ref, str):
+        return ref
+    _, digest, data = ref
+    path = os.path.join(tempfile.gettempdir(), f"foilcat-sweep-{digest[:16]}.fmu")
+    if not os.path.isfile(path):
+        fd, tmp = tempfile.mkstemp(suffix=".fmu", dir=os.path.dirname(path))
+        with os.fdopen(fd, "wb") as f:
+            f.write(data)
+        os.replace(tmp, path)
+    return path
+
+
+def classify(message):
+    """REFUSED when the FMU did not accept the configuration (before the
+    first step), FAILED when the simulation stopped on the way (the same rule
+    as tools/studies.py)."""
+    return FAILED if "fmi2DoStep" in message else REFUSED
+
+
+def case_metrics(maneuver, m):
+    out = {}
+    for k in METRICS[maneuver]:
+        if k == "U0":
+            out[k] = m.get("speed", NAN)
+        elif k == "fn":
+            out[k] = mv.froude(float(m.get("speed", NAN)))
+        else:
+            out[k] = m.get(k, NAN)
+    return out
+
+
+def run_case(case, fmu_ref):
+    """Simulates one case with tools/maneuvers.py and returns its row (never
+    raises: a failure is a row with its status and error)."""
+    row = {k: case[k] for k in ("case",) + PARAMS}
+    row["set"] = list(case["set"])
+    row.update(status=OK, error="", wall_time=NAN)
+    t0 = time.perf_counter()
+    try:
+        fmu = local_fmu(fmu_ref)
+        settings = [(n, set_text(v)) for n, v in case["set"]]
+        kw = dict(fmu=fmu, speed=case["speed"], rudder_deg=case["rudder"],
+                  execute_time=case["approach"], stop_time=case["stop_time"], step=case["step"],
+                  foils=FOILS[case["foils"]], settings=settings)
+        if case["maneuver"] == "turning-circle":
+            _, m = mv.run_turning_circle(**kw)
+        else:
+            _, m = mv.run_zigzag(heading_deg=case["heading"], **kw)
+        row.update(case_metrics(case["maneuver"], m))
+    except mv.ManeuverError as e:
+        row.update(status=classify(str(e)), error=str(e))
+    except Exception as e:  # anything else is a failed case too, not a failed sweep
+        row.update(status=FAILED, error=f"{type(e).__name__}: {e}")
+    row["wall_time"] = time.perf_counter() - t0
+    return row
+
+
+def failed_row(case, message):
+    row = {k: case[k] for k in ("case",) + PARAMS}
+    row.update(set=list(case["set"]), status=FAILED, error=message, wall_time=NAN)
+    return row
+
+
+# ---------------------------------------------------------------------------
+# the table
+
+
+def columns(rows):
+    names = ["case"] + list(PARAMS)
+    for r in rows:
+        for n, _ in r["set"]:
+            if n not in names:
+                names.append(n)
+    names += ["status", "error", "wall_time"]
+    for m in MANEUVERS:
+        if any(r["maneuver"] == m for r in rows):
+            names += [k for k in METRICS[m] if k not in names]
+    return names
+
+
+def flat(row):
+    d = {k: v for k, v in row.items() if k != "set"}
+    d.update(row["set"])
+    return d
+
+
+def cell(v):
+    if v is None:
+        return ""
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    if isinstance(v, float):
+        return repr(v) if math.isfinite(v) else "nan"
+    if isinstance(v, (list, tuple)):
+        return " ".join(cell(float(x)) for x in v)
+    return str(v)
+
+
+def write_table(rows, out):
+    """CSV (or Parquet for a .parquet path) of the rows, sorted by case;
+    `out` None: CSV on stdout."""
+    rows = sorted(rows, key=lambda r: r["case"])
+    cols = columns(rows)
+    flats = [flat(r) for r in rows]
+    if out is not None and str(out).endswith(".parquet"):
+        try:
+            import pyarrow as pa
+            import pyarrow.parquet as pq
+        except ImportError:
+            raise SweepFileError(f"--out {out}: Parquet needs pyarrow, which is not in "
+                                 f"requirements.txt (pip install pyarrow, or write .csv)") \
+                from None
+        data = {c: [cell(f.get(c)) if c in ("error", "reversal_times") or
+                    isinstance(f.get(c), (list, tuple)) else f.get(c) for f in flats]
+                for c in cols}
+        pq.write_table(pa.table(data), out)
+        return
+    buf = io.StringIO()
+    w = csv.writer(buf, lineterminator="\n")
+    w.writerow(cols)
+    for f in flats:
+        w.writerow([cell(f.get(c)) for c in cols])
+    if out is None:
+        sys.stdout.write(buf.getvalue())
+    else:
+        pathlib.Path(out).parent.mkdir(parents=True, exist_ok=True)
+        with open(out, "w", newline="") as fh:
+            fh.write(buf.getvalue())
+
+
+def read_table(path):
+    """The rows of a CSV written by write_table: {column: text}."""
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+# ---------------------------------------------------------------------------
+# running
+
+
+class Progress:
+    """A progress bar on stderr: redrawn in place on a terminal, a line per
+    finished case otherwise (logs)."""
+
+    def __init__(self, total, enabled=True, stream=sys.stderr):
+        self.total, self.enabled, self.stream = total, enabled, stream
+        self.done = self.bad = 0
+        self.t0 = time.monotonic()
+        self.tty = hasattr(stream, "isatty") and stream.isatty()
+
+    def update(self, row):
+        self.done += 1
+        self.bad += row["status"] != OK
+        if not self.enabled:
+            return
+        el = time.monotonic() - self.t0
+        width = 30
+        fill = int(width * self.done / max(1, self.total))
+        bar = f"[{'#' * fill}{'.' * (width - fill)}] {self.done}/{self.total}"
+        extra = f" ({self.bad} not ok)" if self.bad else ""
+        if self.tty:
+            self.stream.write(f"\rsweep: {bar}{extra} {el:6.1f} s")
+            if self.done == self.total:
+                self.stream.write("\n")
+        else:
+            note = "" if row["status"] == OK else f": {row['error']}"
+            self.stream.write(f"sweep: {bar} {el:6.1f} s  case {row['case']} "
+                              f"{row['status']}{note}\n")
+        self.stream.flush()
+
+
+def _pickle_by_value():
+    """Sends this module and tools/maneuvers.py with the tasks, so that a
+    worker needs fmpy and numpy but not the project's tools/ on its path."""
+    import cloudpickle
+
+    for mod in (mv, sys.modules[__name__]):
+        if mod.__name__ != "__main__":
+            try:
+                cloudpickle.register_pickle_by_value(mod)
+            except ValueError:
+                pass
+
+
+def run_sweep(cases, fmu, scheduler=None, workers=None, ship_fmu=False, progress=True):
+    """Runs the cases on Dask and returns their rows (in the order they
+    finished). scheduler None: a LocalCluster of `workers` processes
+    (default: the number of cores), one thread each."""
+    from distributed import Client, LocalCluster, as_completed
+
+    _pickle_by_value()
+    cluster = None
+    if scheduler is None:
+        cluster = LocalCluster(n_workers=workers or os.cpu_count() or 1, threads_per_worker=1,
+                               processes=True, dashboard_address=":0")
+        client = Client(cluster)
+    else:
+        client = Client(scheduler, timeout="20s")
+    try:
+        if ship_fmu:
+            data = pathlib.Path(fmu).read_bytes()
+            ref = client.scatter(("fmu-bytes", hashlib.sha256(data).hexdigest(), data),
+                                 broadcast=True)
+        else:
+            ref = fmu
+        futures = {client.submit(run_case, c, ref, key=f"foilcat-case-{c['case']}-"
+                                 f"{os.getpid()}-{time.time_ns()}", pure=False): c for c in cases}
+        bar = Progress(len(cases), progress)
+        rows = []
+        for fut in as_completed(futures):
+            try:
+                row = fut.result()
+            except Exception as e:  # the worker died (KilledWorker) or similar
+                row = failed_row(futures[fut], f"{type(e).__name__}: {e}")
+            rows.append(row)
+            bar.update(row)
+        return rows
+    finally:
+        client.close()
+        if cluster is not None:
+            cluster.close()
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("sweep", help="the sweep file (TOML)")
+    ap.add_argument("--out", help="the results table: .csv, or .parquet with pyarrow "
+                                  "(default: CSV on stdout)")
+    ap.add_argument("--scheduler", metavar="ADDRESS",
+                    help="a running Dask scheduler, e.g. tcp://127.0.0.1:8786 (default: a "
+                         "local cluster)")
+    ap.add_argument("--workers", type=int, help="local cluster: worker processes (default: "
+                                                "the number of cores)")
+    ap.add_argument("--fmu", help="the FMU (default: the file's `fmu`, else $FOILCAT_FMU or "
+                                  "build/FoilingCatamaran.fmu)")
+    ap.add_argument("--ship-fmu", action="store_true",
+                    help="send the FMU's bytes to the workers (no shared file system)")
+    ap.add_argument("--filter", action="append", default=[], metavar="KEY=VALUE",
+                    help="run only the cases with this parameter value (repeatable)")
+    ap.add_argument("--limit", type=int, help="run only the first N cases (after --filter)")
+    ap.add_argument("--stop-time", type=float,
+                    help="override every case's stop time, s (quick checks)")
+    ap.add_argument("--dry-run", action="store_true",
+                    help="list the cases and the C master's command of each; run nothing")
+    ap.add_argument("--no-progress", action="store_true", help="no progress bar")
+    a = ap.parse_args(argv)
+
+    def fail(msg, code=2):
+        print(f"sweep: {msg}", file=sys.stderr)
+        return code
+
+    filters = []
+    for f in a.filter:
+        if "=" not in f:
+            return fail(f"--filter {f}: expected KEY=VALUE")
+        filters.append(tuple(f.split("=", 1)))
+    if a.limit is not None and a.limit < 1:
+        return fail(f"--limit {a.limit}: must be at least 1")
+    if a.workers is not None and a.workers < 1:
+        return fail(f"--workers {a.workers}: must be at least 1")
+    if a.stop_time is not None and not (math.isfinite(a.stop_time) and a.stop_time > 0):
+        return fail(f"--stop-time {a.stop_time}: must be positive")
+    if a.out is not None and a.out.endswith(".parquet"):
+        try:
+            import pyarrow  # noqa: F401
+        except ImportError:
+            return fail(f"--out {a.out}: Parquet needs pyarrow, which is not in "
+                        f"requirements.txt (pip install pyarrow, or write .csv)")
+    try:
+        sweep = load_sweep(a.sweep, a.fmu)
+    except SweepFileError as e:
+        return fail(str(e))
+    known = set(PARAMS) | {n for c in sweep["cases"] for n, _ in c["set"]}
+    for key, _ in filters:
+        if key not in known:
+            return fail(f"--filter {key}: not a parameter of {a.sweep} (known: "
+                        f"{', '.join(sorted(known))})")
+    cases = select(sweep["cases"], filters, a.limit)
+    if a.stop_time is not None:
+        for c in cases:
+            c["stop_time"] = a.stop_time
+    if not cases:
+        return fail(f"{a.sweep}: no case left after --filter")
+    print(f"sweep: {sweep['title']}: {len(cases)} of {len(sweep['cases'])} cases, FMU "
+          f"{sweep['fmu']}", file=sys.stderr)
+    if a.dry_run:
+        for c in cases:
+            print(f"{c['case']}\tfoilcat " + " ".join(master_args(c)))
+        return 0
+    t0 = time.monotonic()
+    try:
+        rows = run_sweep(cases, sweep["fmu"], a.scheduler, a.workers, a.ship_fmu,
+                         not a.no_progress)
+    except OSError as e:  # no scheduler at that address
+        return fail(f"--scheduler {a.scheduler}: {e}", 1)
+    wall = time.monotonic() - t0
+    write_table(rows, a.out)
+    counts = {}
+    for r in rows:
+        counts[r["status"]] = counts.get(r["status"], 0) + 1
+    print(f"sweep: {len(rows)} cases in {wall:.1f} s: "
+          + ", ".join(f"{n} {s}" for s, n in sorted(counts.items()))
+          + (f"; table {a.out}" if a.out else ""), file=sys.stderr)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
