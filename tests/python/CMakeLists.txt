@@ -23,9 +23,15 @@ if(_fc_py_targets)
   set_tests_properties(python.build_fmu PROPERTIES FIXTURES_SETUP fc_fmu_built LABELS python)
 endif()
 
+# test_sweep.py (the Dask sweep runner) is its own test, python.sweep, so that
+# the two can run in parallel (ctest -j2); python.fmpy leaves it out.
 add_test(NAME python.fmpy
-         COMMAND ${FC_PYTHON} -m pytest ${CMAKE_CURRENT_SOURCE_DIR} -q -p no:cacheprovider)
-set_tests_properties(python.fmpy PROPERTIES
+         COMMAND ${FC_PYTHON} -m pytest ${CMAKE_CURRENT_SOURCE_DIR} -q -p no:cacheprovider
+                 --ignore=${CMAKE_CURRENT_SOURCE_DIR}/test_sweep.py)
+add_test(NAME python.sweep
+         COMMAND ${FC_PYTHON} -m pytest ${CMAKE_CURRENT_SOURCE_DIR}/test_sweep.py -q
+                 -p no:cacheprovider)
+set_tests_properties(python.fmpy python.sweep PROPERTIES
   ENVIRONMENT "FOILCAT_FMU=${FC_FMU_PATH};FOILCAT_MASTER=${FC_MASTER_PATH};PYTHONDONTWRITEBYTECODE=1"
   FIXTURES_REQUIRED fc_fmu_built
   TIMEOUT 600
