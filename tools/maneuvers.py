@@ -202,6 +202,37 @@ def time_average(t, y):
     return float(np.sum(0.5 * (y[1:] + y[:-1]) * np.diff(t)) / (t[-1] - t[0]))
 
 
+def interp_at(t, y, tq):
+    """y linearly interpolated at time tq (clamped to the record's ends)."""
+    t, y = _f(t), _f(y)
+    if tq <= t[0]:
+        return float(y[0])
+    if tq >= t[-1]:
+        return float(y[-1])
+    k = int(np.searchsorted(t, tq, side="right"))  # t[k-1] <= tq < t[k]
+    f = (tq - t[k - 1]) / (t[k] - t[k - 1])
+    return float(y[k - 1] + f * (y[k] - y[k - 1]))
+
+
+def mean_between(t, y, ta, tb):
+    """Time average of y over [ta, tb] (trapezoidal, the end intervals with y
+    interpolated at ta and tb, the window clamped to the record): the
+    master's fcm_mean_between. NaN for an empty window."""
+    t, y = _f(t), _f(y)
+    if t.size == 0 or not (math.isfinite(ta) and math.isfinite(tb)):
+        return NAN
+    ta, tb = max(ta, float(t[0])), min(tb, float(t[-1]))
+    if not tb > ta:
+        return NAN
+    inside = (t > ta) & (t < tb)
+    tt = np.concatenate(([ta], t[inside], [tb]))
+    yy = np.concatenate(([interp_at(t, y, ta)], y[inside], [interp_at(t, y, tb)]))
+    total = 0.0
+    for i in range(1, tt.size):  # in order, as the master sums
+        total += 0.5 * (yy[i] + yy[i - 1]) * (tt[i] - tt[i - 1])
+    return float(total / (tb - ta))
+
+
 def integral_to(t, y, i0, crossing):
     """Integral of y from sample i0 to the time of `crossing` (trapezoidal,
     the last partial interval with y interpolated). NaN if not found."""
@@ -445,13 +476,18 @@ def turning_circle_metrics(series, execute_time=APPROACH, rudder_deg=35.0, lengt
         s = slice(w[0], w[1] + 1)
         _, _, r = kasa_fit(g["x"][s], g["y"][s])
         m["steady_diameter"] = 2.0 * r
-        us = time_average(t[s], speed[s])
+        # the means over the window's time span: from the (interpolated)
+        # crossing of its lower heading to that of 720 deg, or to the end
+        lo = 360.0 if float(np.nanmax(apsi[ie:])) >= TURN_END else 180.0  # as steady_window
+        ta = first_crossing(t, apsi, lo, ie).time
+        tb = first_crossing(t, apsi, TURN_END, ie).time if lo == 360.0 else float(t[-1])
+        us = mean_between(t, speed, ta, tb)
         m["speed_loss"] = 1.0 - us / u0 if u0 != 0.0 else NAN
         for key, col, f in (("roll", "attitude.roll", RAD2DEG), ("heave", "position.z", 1.0),
                             ("pitch", "attitude.pitch", RAD2DEG)):
-            v = _col(series, col)[s] * f
-            m[key + "_mean"] = time_average(t[s], v)
-            m[key + "_amplitude"] = half_range(v)
+            full = _col(series, col)
+            m[key + "_mean"] = mean_between(t, full, ta, tb) * f
+            m[key + "_amplitude"] = half_range(full[s]) * f
     for key in ("advance", "transfer", "tactical_diameter", "steady_diameter",
                 "initial_turning_distance"):
         m[key + "_L"] = _div(m[key], length)

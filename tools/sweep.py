@@ -387,8 +387,8 @@ def cell(v):
         return ""
     if isinstance(v, bool):
         return "true" if v else "false"
-    if isinstance(v, float):
-        return repr(v) if math.isfinite(v) else "nan"
+    if isinstance(v, float):  # numpy's float64 too
+        return repr(float(v)) if math.isfinite(v) else "nan"
     if isinstance(v, (list, tuple)):
         return " ".join(cell(float(x)) for x in v)
     return str(v)

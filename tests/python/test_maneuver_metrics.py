@@ -467,3 +467,21 @@ def test_table_and_plots(tmp_path):
     assert mv.turning_circle_metrics(back)["advance"] == m["advance"]
     assert plot_maneuvers.main(["turning-circle", str(tmp_path / "c.csv")]) == 0
     assert (tmp_path / "c.png").stat().st_size > 10000
+
+
+def test_mean_between_interpolates_the_window_limits():
+    """The steady-turn means are time averages between the interpolated
+    window limits (the master's fcm_mean_between): for y linear in t the
+    trapezoidal rule is exact, so the mean over [ta, tb] is y((ta + tb) / 2)
+    whatever the sampling; the mean of the samples inside would not be."""
+    t = np.arange(0.0, 10.0 + 1e-9, 0.7)
+    y = 3.0 * t - 2.0
+    for ta, tb in ((1.05, 8.3), (0.0, 10.0), (2.1, 2.45), (-5.0, 4.2)):
+        lo, hi = max(ta, 0.0), min(tb, t[-1])
+        assert mv.mean_between(t, y, ta, tb) == pytest.approx(3.0 * 0.5 * (lo + hi) - 2.0,
+                                                               rel=1e-12)
+    inside = (t >= 1.05) & (t <= 8.3)
+    assert mv.time_average(t[inside], y[inside]) != pytest.approx(3.0 * 0.5 * (1.05 + 8.3) - 2.0,
+                                                                   rel=1e-3)
+    assert math.isnan(mv.mean_between(t, y, 5.0, 5.0))
+    assert math.isnan(mv.mean_between(t, y, math.nan, 5.0))

@@ -29,16 +29,11 @@ sys.path.insert(0, str(ROOT / "tools"))
 import studies  # noqa: E402
 import sweep as sw  # noqa: E402
 
-# Metrics found by interpolating an event (a crossing, an extremum, a fit over
-# the samples of a window): the same arithmetic on the same samples in C and
-# in Python, so equal to the last bits or nearly.
+# The same arithmetic on the same samples in C and in Python (crossings,
+# extrema, the circle fit, the means between interpolated window limits):
+# equal to the last bits or nearly (measured: <= 4e-15 relative over the 78
+# cases of the two examples).
 EXACT_REL = 1e-12
-# Time averages over the steady turn: the master integrates between the
-# interpolated window limits, tools/maneuvers.py over the samples inside them
-# (docs/sweeps.md); they agree to about 1e-3 relative (1e-6 absolute for
-# values near zero), not to the last bit.
-MEANS = {"speed_loss", "roll_mean", "pitch_mean", "heave_mean"}
-MEAN_REL, MEAN_ABS = 2e-3, 1e-5
 
 # bare hull and L-foils turning circles, zigzags 20/10 and 20/20; stop times
 # cut to what the metrics need (720 deg of turn at these speeds takes < 60 s)
@@ -113,10 +108,7 @@ def compare(table, master_results):
             if math.isnan(a) or math.isnan(b):
                 assert math.isnan(a) and math.isnan(b), where
                 continue
-            if key in MEANS:
-                assert abs(a - b) <= MEAN_REL * abs(a) + MEAN_ABS, where
-            else:
-                assert abs(a - b) <= EXACT_REL * max(abs(a), 1.0), where
+            assert abs(a - b) <= EXACT_REL * max(abs(a), 1.0), where
             compared += 1
         if r["maneuver"] == "zigzag":  # the master's JSON has no reversal times
             assert len(r["reversal_times"].split()) >= 4, r
