@@ -10,19 +10,20 @@ maneuver(s) and a grid of parameters; the runner makes the Cartesian product
 of the grid's lists (and of each [[cases]] entry merged into the grid), and
 runs every case as one Dask task: the maneuver of tools/maneuvers.py driven
 through fmpy (the same procedure and metrics as the C master's
-`foilcat turning-circle` / `foilcat zigzag`, docs/maneuvers.md). Keys:
+`foilcat turning-circle` / `foilcat zigzag`, docs/maneuvers.md), or the
+master's `foilcat straight` run. Keys:
 
     title = "..."                      # optional, printed
     fmu = "../build/FoilingCatamaran.fmu"   # optional, relative to this file
     [grid]                             # a value or a list of values each
-    maneuver = ["turning-circle", "zigzag"]
+    maneuver = ["turning-circle", "zigzag"]   # or "straight"
     foils = ["none", "L", "V"]
     speed = [5.0, 8.0]                 # U0, m/s (initial.speed = autopilot.speed)
     rudder = 35.0                      # deg (default 35 turning circle, 20 zigzag)
     heading = 20.0                     # deg, the zigzag's checking heading (default 20)
     approach = 20.0                    # s, execute time t_e
     step = 0.05                        # s, communication step
-    stop_time = 320.0                  # s (default t_e + 300 / t_e + 200)
+    stop_time = 320.0                  # s (default t_e + 300 / t_e + 200 / 60)
     [grid.set]                         # any FMU variable by name, as the master's --set
     "propulsion.mode" = [1, 2]
     [[cases]]                          # optional: each entry is merged into the grid
@@ -61,7 +62,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import maneuvers as mv  # noqa: E402
 
 NAN = float("nan")
-MANEUVERS = ("turning-circle", "zigzag")
+MANEUVERS = ("turning-circle", "zigzag", "straight")
 FOILS = {"none": 0, "L": 1, "V": 2}
 # the parameters of a case, in the table's column order
 PARAMS = ("maneuver", "foils", "speed", "rudder", "heading", "approach", "step", "stop_time")
@@ -70,12 +71,17 @@ DEFAULTS = dict(foils="none", speed=5.0, approach=mv.APPROACH, step=mv.STEP)
 RUDDER_DEFAULT = {"turning-circle": 35.0, "zigzag": 20.0}
 HEADING_DEFAULT = 20.0
 USES_HEADING = {"zigzag"}
+USES_RUDDER = {"turning-circle", "zigzag"}   # and the approach: straight has neither
+STRAIGHT_STOP = 60.0   # s, the master's default for `foilcat straight`
 TOP_KEYS = ("title", "fmu", "grid", "cases")
 # metric columns: the names of tools/maneuvers.py, except its `speed` (the
 # speed measured at the execute), which is `U0` here beside the parameter
 METRICS = {
     "turning-circle": ("U0", "fn", "execute_time") + mv.TURNING_KEYS,
     "zigzag": ("U0", "fn", "execute_time") + mv.ZIGZAG_KEYS + ("reversal_times",),
+    # `foilcat straight` (tools/foilcat.c): time averages over the whole run
+    "straight": ("speed_mean", "x_final", "y_final", "roll_mean", "pitch_mean", "heave_mean",
+                 "thrust_mean"),
 }
 OK, REFUSED, FAILED = "ok", "refused", "failed"
 
@@ -235,13 +241,17 @@ def make_case(params, sets):
     use set to None, the stop time made explicit."""
     c = dict(DEFAULTS, **params)
     m = c["maneuver"]
-    c["rudder"] = float(c.get("rudder", RUDDER_DEFAULT[m]))
-    c["heading"] = float(c.get("heading", HEADING_DEFAULT)) if m in USES_HEADING else None
     for k in ("speed", "approach", "step"):
         c[k] = float(c[k])
+    if m in USES_RUDDER:
+        c["rudder"] = float(c.get("rudder", RUDDER_DEFAULT[m]))
+    else:
+        c["rudder"] = c["approach"] = None
+    c["heading"] = float(c.get("heading", HEADING_DEFAULT)) if m in USES_HEADING else None
     if c.get("stop_time") is None:
-        c["stop_time"] = c["approach"] + (mv.TURN_EXTRA if m == "turning-circle"
-                                          else mv.ZIGZAG_EXTRA)
+        c["stop_time"] = (STRAIGHT_STOP if m == "straight" else
+                          c["approach"] + (mv.TURN_EXTRA if m == "turning-circle"
+                                           else mv.ZIGZAG_EXTRA))
     c["set"] = list(sets)
     return c
 
@@ -257,12 +267,14 @@ def set_text(v):
 
 def master_args(case):
     """The C master's command line (after the program) for the same case."""
-    a = [case["maneuver"], "--foils", case["foils"], "--speed", repr(case["speed"]),
-         "--rudder", repr(case["rudder"])]
+    a = [case["maneuver"], "--foils", case["foils"], "--speed", repr(case["speed"])]
+    if case["rudder"] is not None:
+        a += ["--rudder", repr(case["rudder"])]
     if case["heading"] is not None:
         a += ["--heading", repr(case["heading"])]
-    a += ["--approach", repr(case["approach"]), "--step", repr(case["step"]),
-          "--stop-time", repr(case["stop_time"])]
+    if case["approach"] is not None:
+        a += ["--approach", repr(case["approach"])]
+    a += ["--step", repr(case["step"]), "--stop-time", repr(case["stop_time"])]
     for name, v in case["set"]:
         a += ["--set", f"{name}={set_text(v)}"]
     return a
@@ -315,6 +327,35 @@ def classify(message):
     return FAILED if "fmi2DoStep" in message else REFUSED
 
 
+class StraightLogic:
+    """`foilcat straight`: no rudder order (rudder.command stays at its
+    default 0), never done before the stop time."""
+
+    execute_time = 0.0
+    done = False
+
+    def command_deg(self, k, t, yaw):
+        return 0.0
+
+
+def run_straight(fmu, speed, stop_time, step, foils, settings):
+    """`foilcat straight` (tools/foilcat.c): the FMU's defaults (prescribed
+    surge speed, propulsion.mode 1; the rudder at rudder.command = 0) with
+    initial.speed = autopilot.speed = U0, and the time averages of the whole
+    run (trapezoidal, as the master's fcm_mean)."""
+    # tools/maneuvers.py's set-up differs from the FMU's defaults only in
+    # propulsion.mode (2 there): put the default back, before the case's --set
+    s = mv.simulate(StraightLogic(), fmu, speed, stop_time, step, foils,
+                    [("propulsion.mode", "1")] + list(settings))
+    t = s["time"]
+    return dict(speed_mean=mv.time_average(t, s["speed"]), x_final=float(s["position.x"][-1]),
+                y_final=float(s["position.y"][-1]),
+                roll_mean=mv.time_average(t, s["attitude.roll"]) * mv.RAD2DEG,
+                pitch_mean=mv.time_average(t, s["attitude.pitch"]) * mv.RAD2DEG,
+                heave_mean=mv.time_average(t, s["position.z"]),
+                thrust_mean=mv.time_average(t, s["propulsion.thrust"]))
+
+
 def case_metrics(maneuver, m):
     out = {}
     for k in METRICS[maneuver]:
@@ -342,8 +383,11 @@ def run_case(case, fmu_ref):
                   foils=FOILS[case["foils"]], settings=settings)
         if case["maneuver"] == "turning-circle":
             _, m = mv.run_turning_circle(**kw)
-        else:
+        elif case["maneuver"] == "zigzag":
             _, m = mv.run_zigzag(heading_deg=case["heading"], **kw)
+        else:
+            m = run_straight(fmu, case["speed"], case["stop_time"], case["step"],
+                             FOILS[case["foils"]], settings)
         row.update(case_metrics(case["maneuver"], m))
     except mv.ManeuverError as e:
         row.update(status=classify(str(e)), error=str(e))
@@ -565,6 +609,14 @@ def main(argv=None):
         except ImportError:
             return fail(f"--out {a.out}: Parquet needs pyarrow, which is not in "
                         f"requirements.txt (pip install pyarrow, or write .csv)")
+    if a.scheduler is not None:
+        from distributed.comm.addressing import get_address_host_port
+
+        try:
+            get_address_host_port(a.scheduler)
+        except ValueError as e:
+            return fail(f"--scheduler {a.scheduler}: not a scheduler address "
+                        f"(tcp://HOST:PORT): {e}")
     try:
         sweep = load_sweep(a.sweep, a.fmu)
     except SweepFileError as e:
@@ -592,6 +644,7 @@ def main(argv=None):
                          not a.no_progress)
     except OSError as e:  # no scheduler at that address
         return fail(f"--scheduler {a.scheduler}: {e}", 1)
+
     wall = time.monotonic() - t0
     write_table(rows, a.out)
     counts = {}

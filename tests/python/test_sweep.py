@@ -1,7 +1,7 @@
 """The sweep runner tools/sweep.py (docs/sweeps.md; issue 8 points 2 and 3).
 
-(i) its metrics are those of the C master (`foilcat turning-circle|zigzag
---json`) for the same cases, on a LocalCluster; (ii) the same through a
+(i) its metrics are those of the C master (`foilcat turning-circle|zigzag|
+straight --json`) for the same cases, on a LocalCluster; (ii) the same through a
 scheduler and a worker started by hand (`dask scheduler`, `dask worker` on
 127.0.0.1); (iii) a failing case (fmi2Discard, a refused value) is a row
 with its status and error, the others run; (iv) a bad sweep file gives an
@@ -35,8 +35,9 @@ import sweep as sw  # noqa: E402
 # cases of the two examples).
 EXACT_REL = 1e-12
 
-# bare hull and L-foils turning circles, zigzags 20/10 and 20/20; stop times
-# cut to what the metrics need (720 deg of turn at these speeds takes < 60 s)
+# bare hull and L-foils turning circles, zigzags 20/10 and 20/20, a straight
+# run of the L-foils; stop times cut to what the metrics need (720 deg of turn
+# at these speeds takes < 60 s)
 CASES_TOML = """
 title = "master comparison"
 [grid]
@@ -53,6 +54,12 @@ set = { "foil.controller" = true, "tfoil.controller" = true }
 maneuver = "zigzag"
 speed = 7.717
 heading = [10.0, 20.0]
+[[cases]]
+maneuver = "straight"
+foils = "L"
+speed = 8.0407
+stop_time = 40.0
+set = { "foil.controller" = true, "tfoil.controller" = true }
 """
 
 
@@ -79,7 +86,7 @@ def cases_file(tmp_path_factory):
 def master_results(cases_file, master_path, fmu_path):
     """{case: the master's metrics} of the cases of CASES_TOML."""
     sweep = sw.load_sweep(cases_file, fmu_path)
-    assert len(sweep["cases"]) == 5
+    assert len(sweep["cases"]) == 6
     out = {}
     for c in sweep["cases"]:
         cmd = [master_path] + sw.master_args(c) + ["--fmu", fmu_path, "--json"]
@@ -113,7 +120,7 @@ def compare(table, master_results):
         if r["maneuver"] == "zigzag":  # the master's JSON has no reversal times
             assert len(r["reversal_times"].split()) >= 4, r
     # the turning circles have all their metrics, the zigzags their overshoots
-    assert compared >= 3 * 20 + 2 * 8
+    assert compared >= 3 * 20 + 2 * 8 + 7
     return rows
 
 
@@ -125,7 +132,8 @@ def test_local_cluster_matches_master(cases_file, master_results, fmu_path, tmp_
     row = next(r for r in rows if r["foils"] == "L")
     assert row["foil.controller"] == "true" and row["speed"] == "8.0407"
     assert {r["heading"] for r in rows if r["maneuver"] == "turning-circle"} == {""}
-    assert "5 ok" in r.stderr and "5/5" in r.stderr  # summary and progress bar
+    assert {r["rudder"] for r in rows if r["maneuver"] == "straight"} == {""}
+    assert "6 ok" in r.stderr and "6/6" in r.stderr  # summary and progress bar
 
 
 def _wait_for(path, proc, what, timeout=60):
@@ -265,6 +273,9 @@ def test_bad_sweep_file_command_line(tmp_path, fmu_path):
     r = run([ROOT / "examples" / "turning-sweep.toml", "--fmu", fmu_path, "--filter",
              "sped=5"], check=False)
     assert r.returncode == 2 and "--filter sped: not a parameter" in r.stderr
+    r = run([ROOT / "examples" / "turning-sweep.toml", "--fmu", fmu_path, "--scheduler",
+             "127.0.0.1"], check=False)
+    assert r.returncode == 2 and "--scheduler 127.0.0.1: not a scheduler address" in r.stderr
     try:
         import pyarrow  # noqa: F401
     except ImportError:
