@@ -489,6 +489,9 @@ class Progress:
         self.done = self.bad = 0
         self.t0 = time.monotonic()
         self.tty = hasattr(stream, "isatty") and stream.isatty()
+        if self.enabled and self.tty:
+            self.stream.write(f"\rsweep: [{'.' * 30}] 0/{total}")
+            self.stream.flush()
 
     def update(self, row):
         self.done += 1
