@@ -11,10 +11,14 @@ add_library(fcm_metrics STATIC metrics.c)
 target_include_directories(fcm_metrics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fcm_metrics PUBLIC m)
 
+# fcm_inputs: input signals from a CSV file (the `run` scenario).
+add_library(fcm_inputs STATIC inputs.c)
+target_include_directories(fcm_inputs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+
 # foilcat: the C master (scenarios, CSV, metrics as table or JSON).
 add_executable(foilcat foilcat.c sim.c report.c)
 target_compile_definitions(foilcat PRIVATE FC_DEFAULT_FMU="${FC_FMU_PATH}")
-target_link_libraries(foilcat PRIVATE fcm_import fcm_metrics m)
+target_link_libraries(foilcat PRIVATE fcm_import fcm_metrics fcm_inputs m)
 
 # fc_hullgen: the demihull mesh generator (writes resources/hull.stl).
 add_executable(fc_hullgen hullgen.c)

@@ -368,8 +368,12 @@ int fcm_run(const fcm_fmu *fmu, const fcm_run_config *cfg, fcm_series *out, char
         }
         for (size_t j = 0; j < ctl->n_inputs; j++) {
             const fcm_variable *v = fcm_find(fmu, ctl->inputs[j]);
-            if (v == NULL || v->type != FCM_REAL || v->causality != FCM_CAUSALITY_INPUT) {
-                fcm_seterr(err, errlen, "the FMU has no Real input '%s'", ctl->inputs[j]);
+            int settable = v != NULL && (v->causality == FCM_CAUSALITY_INPUT ||
+                                         (v->causality == FCM_CAUSALITY_PARAMETER &&
+                                          v->variability == FCM_VARIABILITY_TUNABLE));
+            if (!settable || v->type != FCM_REAL) {
+                fcm_seterr(err, errlen, "the FMU has no Real input or tunable parameter '%s'",
+                           ctl->inputs[j]);
                 goto free_buffers;
             }
             ctl_vr[j] = v->vr;

@@ -56,7 +56,8 @@ typedef struct {
  * follows (the start, after initialisation, and each point before the
  * last), once the outputs there are recorded (row s->n_rows - 1, columns
  * from fcm_series_column stay valid for the whole run), fcm_run calls
- * at_point, which writes the values of the Real inputs `inputs` (names)
+ * at_point, which writes the values of the Real inputs (or tunable
+ * parameters) `inputs` (names)
  * into values[0..n_inputs-1] (NaN: leave that input as it is) and may set
  * *stop to end the run there: the record then ends at that point and
  * fmi2Terminate follows. Returns 0, or -1 with a reason that fails the

@@ -180,6 +180,50 @@ fc_cli_test(waves_bad_height --fail "--wave-height expects a finite number, got 
 fc_cli_test(waves_bad_settle --fail "--stop-time 20 must be after the settling time 30"
   -- ${FOILCAT} waves --stop-time 20)
 
+# run (inputs from a CSV file): the input table's interpolation and the
+# file's errors (no FMU; test_inputs), then through the master: the default
+# stop time (the last row's) and the rudder held after the last row; each
+# error names the file, line and column. The physics check (a rudder step in
+# a CSV gives the turning circle's run) is tests/python/test_run_inputs.py.
+add_executable(test_inputs test_inputs.c)
+target_link_libraries(test_inputs PRIVATE fcm_inputs m)
+add_test(NAME fmu.test_inputs COMMAND test_inputs ${CMAKE_CURRENT_BINARY_DIR})
+set(FC_INPUTS ${CMAKE_CURRENT_SOURCE_DIR}/inputs)
+fc_cli_test(run_json_csv
+  --json-finite inputs,rows,time_final,x_final,y_final,heave_final,heading_final,heading_change,speed_final,speed_mean,distance,roll_max,pitch_max,heave_min,heave_max,rudder_max,wall_time,real_time_factor
+  --json-range inputs:1:1 --json-range rows:3:3 --json-range time_final:7.5:7.5
+  --json-range rudder_max:9.99:10.01 --json-range heading_change:1:90
+  --csv ${CMAKE_CURRENT_BINARY_DIR}/run.csv:151
+  -- ${FOILCAT} run --inputs ${FC_INPUTS}/rudder-hold.csv --json --out ${CMAKE_CURRENT_BINARY_DIR}/run.csv)
+fc_cli_test(run_stop_time
+  --json-range time_final:12:12 --json-range rudder_max:9.99:10.01
+  -- ${FOILCAT} run --inputs ${FC_INPUTS}/rudder-hold.csv --stop-time 12 --json)
+fc_cli_test(run_no_inputs --fail "run needs --inputs FILE\\.csv"
+  -- ${FOILCAT} run)
+fc_cli_test(run_missing_file --fail "cannot open the inputs file '.*/no-such\\.csv': No such file"
+  -- ${FOILCAT} run --inputs ${FC_INPUTS}/no-such.csv)
+fc_cli_test(run_unknown_variable
+  --fail "unknown-variable\\.csv:1: column 3 \\(no\\.such\\): unknown variable"
+  -- ${FOILCAT} run --inputs ${FC_INPUTS}/unknown-variable.csv)
+fc_cli_test(run_output_column
+  --fail "output-column\\.csv:1: column 3 \\(speed\\): causality output, not an input"
+  -- ${FOILCAT} run --inputs ${FC_INPUTS}/output-column.csv)
+fc_cli_test(run_parameter_column
+  --fail "parameter-column\\.csv:1: column 2 \\(initial\\.speed\\): a fixed parameter, not an input"
+  -- ${FOILCAT} run --inputs ${FC_INPUTS}/parameter-column.csv)
+fc_cli_test(run_non_numeric
+  --fail "non-numeric\\.csv:4: column 2 \\(rudder\\.command\\): 'abc' is not a number"
+  -- ${FOILCAT} run --inputs ${FC_INPUTS}/non-numeric.csv)
+fc_cli_test(run_time_decreasing
+  --fail "time-decreasing\\.csv:4: column 1 \\(time\\): 1 is before the previous row's 2"
+  -- ${FOILCAT} run --inputs ${FC_INPUTS}/time-decreasing.csv)
+fc_cli_test(run_out_of_range
+  --fail "out-of-range\\.csv:3: column 2 \\(rudder\\.command\\): 2 is outside the variable's range"
+  -- ${FOILCAT} run --inputs ${FC_INPUTS}/out-of-range.csv)
+fc_cli_test(run_set_conflict
+  --fail "rudder\\.command is both a column of .*rudder-hold\\.csv and --set"
+  -- ${FOILCAT} run --inputs ${FC_INPUTS}/rudder-hold.csv --set rudder.command=0)
+
 # 100 load / instantiate / simulate / free / dlclose cycles under valgrind:
 # no error, no definite or indirect leak (libxml2's parser globals, set up once
 # and kept for the process as libxml2 documents, are "still reachable").
