@@ -24,8 +24,13 @@ if(_fc_py_targets)
 endif()
 
 add_test(NAME python.fmpy
-         COMMAND ${FC_PYTHON} -m pytest ${CMAKE_CURRENT_SOURCE_DIR} -q -p no:cacheprovider)
-set_tests_properties(python.fmpy PROPERTIES
+         COMMAND ${FC_PYTHON} -m pytest ${CMAKE_CURRENT_SOURCE_DIR} -q -p no:cacheprovider
+                 --ignore=${CMAKE_CURRENT_SOURCE_DIR}/test_examples.py)
+# the examples of examples/ (examples/README.md), each by its documented command
+add_test(NAME python.examples
+         COMMAND ${FC_PYTHON} -m pytest ${CMAKE_CURRENT_SOURCE_DIR}/test_examples.py -q
+                 -p no:cacheprovider)
+set_tests_properties(python.fmpy python.examples PROPERTIES
   ENVIRONMENT "FOILCAT_FMU=${FC_FMU_PATH};FOILCAT_MASTER=${FC_MASTER_PATH};PYTHONDONTWRITEBYTECODE=1"
   FIXTURES_REQUIRED fc_fmu_built
   TIMEOUT 600
