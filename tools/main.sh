@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # foilcat main job: set up and build, run the default scenarios through the C
-# master, print their metrics as a table, write CSVs and PNG plots to results/.
+# master, print their metrics as a table, write CSVs and PNG plots to results/,
+# and a report page of all of it (results/report.html, results/report.md).
 #
 #   tools/main.sh
 #
@@ -13,6 +14,10 @@
 # results/NAME.png (heave, roll, pitch, speed).
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+# progress: "main: [STEP/5] ..." at each step, "(k/n)" per run
+NSTEPS=5
+step() { echo "main: [$1/$NSTEPS] $2"; }
+step 1 "setup and build (tools/setup.sh)"
 "$ROOT/tools/setup.sh"
 
 MASTER="$ROOT/build/bin/foilcat"
@@ -31,10 +36,13 @@ SCENARIOS=(
 
 failed=()
 ran=()
+step 2 "straight run and free decays"
+k=0
 for entry in "${SCENARIOS[@]}"; do
   name="${entry%%|*}"
   read -r -a args <<< "${entry#*|}"
-  echo "main: foilcat ${args[*]}"
+  k=$((k + 1))
+  echo "main: [2/$NSTEPS] foilcat ${args[*]} ($k/${#SCENARIOS[@]})"
   rm -f "$RES/$name.csv" "$RES/$name.json" "$RES/$name.txt"
   # once for the metrics as JSON (full precision) and the CSV, once for the
   # master's own table, which also names the units
@@ -166,10 +174,13 @@ run_maneuver() {  # name, foilcat arguments...
     echo fail > "$MAN_TMP/$name.rc"
   fi
 }
+step 3 "maneuvers: turning circles across speeds, zigzag"
+k=0
 for entry in "${MAN[@]}"; do
   name="${entry%%|*}"
   read -r -a args <<< "${entry##*|}"
-  echo "main: foilcat ${args[*]}"
+  k=$((k + 1))
+  echo "main: [3/$NSTEPS] foilcat ${args[*]} ($k/${#MAN[@]})"
   while [ "$(jobs -rp | wc -l)" -ge 2 ]; do wait -n || true; done
   run_maneuver "$name" "${args[@]}" &
 done
@@ -216,10 +227,15 @@ fi
 # set (`studies.py all`, about 20 s on 2 cores), two runs at a time, into
 # results/studies/ (tables as CSV and text, PNGs, time series in runs/).
 # Configurations the FMU refuses are skipped with a note.
-echo "main: tools/studies.py all"
+step 4 "foil studies (tools/studies.py all; [k/n] per study's runs)"
 "$PY" "$ROOT/tools/studies.py" all --out "$RES/studies" --jobs 2 || failed+=("studies")
 
-echo "main: results in $RES"
+# The report page: every table above with the IMO markers and every plot, as
+# results/report.html (self-contained, images by relative path) and report.md.
+step 5 "report page (tools/report_page.py)"
+"$PY" "$ROOT/tools/report_page.py" "$RES" || failed+=("report")
+
+echo "main: results in $RES; the report: $RES/report.html (and report.md)"
 if [ "${#failed[@]}" -gt 0 ]; then
   echo "main: failed: ${failed[*]}" >&2
   exit 1

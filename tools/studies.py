@@ -217,15 +217,16 @@ class Runner:
             else:
                 todo.append(c)
         with cf.ThreadPoolExecutor(max_workers=max(1, self.jobs)) as ex:
-            for c in ex.map(self._run_one, todo):
+            for k, c in enumerate(ex.map(self._run_one, todo), 1):
                 self.done[c.name] = c
+                n = f"[{k}/{len(todo)}]"  # progress within this study's runs
                 if c.ok:
-                    say(f"studies: {c.name}: ok")
+                    say(f"studies: {n} {c.name}: ok")
                 elif c.status == REFUSED:
-                    say(f"studies: note: skipped {c.name}: the FMU refused the configuration "
-                        f"({c.reason})")
+                    say(f"studies: {n} note: skipped {c.name}: the FMU refused the "
+                        f"configuration ({c.reason})")
                 else:
-                    say(f"studies: {c.name}: failed during the run ({c.reason})")
+                    say(f"studies: {n} {c.name}: failed during the run ({c.reason})")
         return cases
 
 
