@@ -278,6 +278,7 @@ figure img { max-width: 100%; border: 1px solid #ccc; }
 figcaption { font-size: 0.85em; color: #444; }
 pre { background: #f6f6f6; padding: 0.5em; font-size: 0.8em; white-space: pre-wrap; }
 nav li { margin: 0.1em 0; }
+div.scroll { overflow-x: auto; max-width: 100%; }
 """
 
 
@@ -291,7 +292,7 @@ def render_html(blocks, title):
     out.append("</ul></nav>")
     for b in blocks:
         if isinstance(b, Table):
-            out.append("<table>")
+            out.append('<div class="scroll"><table>')
             if b.caption:
                 out.append(f"<caption>{e(b.caption)}</caption>")
             out.append("<tr>" + "".join(f"<th>{e(str(c))}</th>" for c in b.columns) + "</tr>")
@@ -305,7 +306,7 @@ def render_html(blocks, title):
                     attr = f' class="{cls}"' if cls else ""
                     tds.append(f"<td{attr}>{e(str(c))}</td>")
                 out.append("<tr>" + "".join(tds) + "</tr>")
-            out.append("</table>")
+            out.append("</table></div>")
             continue
         kind = b[0]
         if kind == "h":
