@@ -1,0 +1,104 @@
+"""The user documentation cannot go stale.
+
+- docs/variables.md is what tools/variables_table.py makes of the FMU under
+  test's modelDescription.xml (its --check), and it lists every name that
+  interface.md fixes (the lists of test_model_description.py);
+- every Python block of docs/usage.md marked `<!-- doc-test -->` runs, against
+  the FMU under test, and prints what the block says it prints;
+- the relative links between the docs point at files that exist.
+"""
+
+import os
+import pathlib
+import re
+import subprocess
+import sys
+
+import pytest
+
+from test_model_description import INPUTS, OUTPUTS, PARAMETERS
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+DOCS = ROOT / "docs"
+TOOL = ROOT / "tools" / "variables_table.py"
+
+
+def run_tool(*args):
+    return subprocess.run([sys.executable, str(TOOL), *args], capture_output=True, text=True, timeout=60)
+
+
+def test_variables_table_is_current(fmu_path):
+    r = run_tool("--check", "--fmu", fmu_path, "--out", str(DOCS / "variables.md"))
+    assert r.returncode == 0, r.stdout + r.stderr
+
+
+def test_variables_table_check_fails_when_stale(fmu_path, tmp_path):
+    """The check can fail: a table with one description changed is refused,
+    a missing one too, and writing it again makes it pass."""
+    stale = tmp_path / "variables.md"
+    stale.write_text((DOCS / "variables.md").read_text().replace("Initial surge speed u", "Initial speed"))
+    r = run_tool("--check", "--fmu", fmu_path, "--out", str(stale))
+    assert r.returncode == 1 and "Initial surge speed u" in r.stderr, r.stderr
+    r = run_tool("--check", "--fmu", fmu_path, "--out", str(tmp_path / "missing.md"))
+    assert r.returncode == 1
+    assert run_tool("--fmu", fmu_path, "--out", str(stale)).returncode == 0
+    assert run_tool("--check", "--fmu", fmu_path, "--out", str(stale)).returncode == 0
+
+
+def table_rows():
+    rows = {}
+    for line in (DOCS / "variables.md").read_text().splitlines():
+        m = re.match(r"\| `([^`]+)` \| (\d+) \| (\w+) \| (\w+) \| (\w+) \|", line)
+        if m:
+            rows[m.group(1)] = m.groups()[1:]
+    return rows
+
+
+def test_variables_table_holds_the_fixed_names(model_description):
+    rows = table_rows()
+    assert len(rows) == len(model_description.modelVariables)
+    missing = [n for n in INPUTS + list(PARAMETERS) + OUTPUTS if n not in rows]
+    assert not missing, f"names interface.md fixes missing from docs/variables.md: {missing}"
+    wrong = [n for n in INPUTS if rows[n][1] != "input"]
+    wrong += [n for n, t in PARAMETERS.items() if rows[n][1] != "parameter" or rows[n][3] != t]
+    wrong += [n for n in OUTPUTS if rows[n][1] != "output"]
+    assert not wrong, f"wrong causality or type in docs/variables.md: {wrong}"
+    # value references as the FMU declares them
+    by_name = {v.name: v for v in model_description.modelVariables}
+    assert all(int(rows[n][0]) == by_name[n].valueReference for n in rows)
+
+
+DOC_TEST = re.compile(r"<!-- doc-test(?: expect=\"([^\"]*)\")? -->\s*```python\n(.*?)```", re.S)
+
+
+def doc_snippets():
+    text = (DOCS / "usage.md").read_text()
+    return [(m.group(2), m.group(1)) for m in DOC_TEST.finditer(text)]
+
+
+def test_usage_has_snippets():
+    assert len(doc_snippets()) >= 2
+
+
+@pytest.mark.parametrize("index", range(len(doc_snippets())))
+def test_usage_snippet_runs(index, fmu_path, tmp_path):
+    """Run from a scratch folder holding build/FoilingCatamaran.fmu as a link
+    to the FMU under test, so the documented relative path is the one used."""
+    code, expect = doc_snippets()[index]
+    (tmp_path / "build").mkdir()
+    os.symlink(os.path.abspath(fmu_path), tmp_path / "build" / "FoilingCatamaran.fmu")
+    r = subprocess.run([sys.executable, "-c", code], cwd=tmp_path, capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, f"docs/usage.md snippet {index + 1} failed:\n{code}\n{r.stdout}\n{r.stderr}"
+    if expect:
+        assert re.search(expect, r.stdout), f"snippet {index + 1}: /{expect}/ not in its output:\n{r.stdout}"
+
+
+def test_doc_links_resolve():
+    bad = []
+    for md in sorted(DOCS.glob("*.md")):
+        for target in re.findall(r"\]\(([^)#\s]+)(?:#[^)]*)?\)", md.read_text()):
+            if re.match(r"[a-z]+:", target):
+                continue
+            if not (md.parent / target).exists():
+                bad.append(f"{md.name}: {target}")
+    assert not bad, f"broken relative links: {bad}"
