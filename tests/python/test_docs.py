@@ -8,6 +8,7 @@
 - the relative links between the docs point at files that exist.
 """
 
+import math
 import os
 import pathlib
 import re
@@ -102,3 +103,32 @@ def test_doc_links_resolve():
             if not (md.parent / target).exists():
                 bad.append(f"{md.name}: {target}")
     assert not bad, f"broken relative links: {bad}"
+
+
+def test_conventions_signs_through_the_fmu(fmu_path):
+    """docs/conventions.md through the FMU's own variables (the unit tests
+    check the same signs inside the model library): a positive rudder.command
+    gives a side force to starboard at the stern, N > 0 and the bow turning
+    to port, with G drifting outwards (drift = atan2(v, u) < 0); a positive
+    tfoil.command lifts the stern (Z > 0) and pitches the
+    bow down (M > 0); a positive foil.rakeCommand lifts the L-foils more."""
+    from fmpy import simulate_fmu
+
+    def run(stop, **start):
+        return simulate_fmu(fmu_path, stop_time=stop, output_interval=0.05, start_values=start,
+                            output=["attitude.yaw", "drift", "velocity.u", "velocity.v",
+                                    "force.rudders.Y", "force.rudders.N",
+                                    "force.rudders.Z", "force.rudders.M", "force.foils.Z"])
+
+    r = run(5.0, **{"rudder.command": math.radians(10.0)})
+    assert r["force.rudders.Y"][5] < 0.0 and r["force.rudders.N"][5] > 0.0
+    assert math.degrees(r["attitude.yaw"][-1]) > 5.0
+    assert r["drift"][-1] == pytest.approx(math.atan2(r["velocity.v"][-1], r["velocity.u"][-1]), abs=1e-12)
+    assert r["drift"][-1] < -0.01
+    r = run(5.0, **{"rudder.command": math.radians(-10.0)})
+    assert math.degrees(r["attitude.yaw"][-1]) < -5.0
+    t0, t2 = (run(1.0, **{"foils": 1, "tfoil.command": math.radians(a)}) for a in (0.0, 2.0))
+    assert t2["force.rudders.Z"][-1] > t0["force.rudders.Z"][-1] + 100.0
+    assert t2["force.rudders.M"][-1] > t0["force.rudders.M"][-1] + 100.0
+    r0, r3 = (run(0.1, **{"foils": 1, "foil.rakeCommand": math.radians(a)}) for a in (0.0, 3.0))
+    assert r3["force.foils.Z"][1] > r0["force.foils.Z"][1] + 100.0
