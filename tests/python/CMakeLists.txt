@@ -23,15 +23,21 @@ if(_fc_py_targets)
   set_tests_properties(python.build_fmu PROPERTIES FIXTURES_SETUP fc_fmu_built LABELS python)
 endif()
 
-# test_sweep.py (the Dask sweep runner) is its own test, python.sweep, so that
-# the two can run in parallel (ctest -j2); python.fmpy leaves it out.
+# test_examples.py (the examples of examples/, examples/README.md, each by its
+# documented command) and test_sweep.py (the Dask sweep runner) are tests of
+# their own, python.examples and python.sweep, so that they run in parallel
+# with python.fmpy (ctest -j2); python.fmpy leaves them out.
 add_test(NAME python.fmpy
          COMMAND ${FC_PYTHON} -m pytest ${CMAKE_CURRENT_SOURCE_DIR} -q -p no:cacheprovider
+                 --ignore=${CMAKE_CURRENT_SOURCE_DIR}/test_examples.py
                  --ignore=${CMAKE_CURRENT_SOURCE_DIR}/test_sweep.py)
+add_test(NAME python.examples
+         COMMAND ${FC_PYTHON} -m pytest ${CMAKE_CURRENT_SOURCE_DIR}/test_examples.py -q
+                 -p no:cacheprovider)
 add_test(NAME python.sweep
          COMMAND ${FC_PYTHON} -m pytest ${CMAKE_CURRENT_SOURCE_DIR}/test_sweep.py -q
                  -p no:cacheprovider)
-set_tests_properties(python.fmpy python.sweep PROPERTIES
+set_tests_properties(python.fmpy python.examples python.sweep PROPERTIES
   ENVIRONMENT "FOILCAT_FMU=${FC_FMU_PATH};FOILCAT_MASTER=${FC_MASTER_PATH};PYTHONDONTWRITEBYTECODE=1"
   FIXTURES_REQUIRED fc_fmu_built
   TIMEOUT 600
