@@ -318,6 +318,10 @@ def test_turning_example_is_the_foil_study(fmu_path):
 ])
 def test_examples_run(example, filters, n_cases, fmu_path, tmp_path):
     """The documented command, reduced to a few cases and 60 s runs."""
+    command = (f".venv/bin/python tools/sweep.py examples/{example} --out "
+               f"results/{example.replace('.toml', '.csv')}")
+    for doc in ("examples/README.md", "docs/sweeps.md", f"examples/{example}"):
+        assert command in (ROOT / doc).read_text(), f"{doc} does not give: {command}"
     out = tmp_path / "out.csv"
     r = run([ROOT / "examples" / example, "--fmu", fmu_path, "--workers", 2, "--stop-time", 60,
              "--out", out] + filters)
