@@ -37,14 +37,15 @@ with --scheduler the sweep goes to a running Dask scheduler (`dask scheduler`,
 --ship-fmu sends its bytes to the workers instead, which write it to their
 temporary folder once. The results are one table, one row per case: the
 parameters, `status` (ok, refused: the FMU did not accept the configuration,
-failed: the simulation stopped, e.g. fmi2Discard, or the worker died), `error`,
-`wall_time`, and every metric. CSV (NaN as "nan", empty when not applicable),
+failed: the simulation stopped, e.g. fmi2Discard, or the worker died), `error`
+(with the FMU's own last messages), `wall_time`, `fmu_warnings`, and every metric. CSV (NaN as "nan", empty when not applicable),
 Parquet for an --out ending in .parquet when pyarrow is installed. A progress
 bar goes to stderr. Exit status: 0 when the table is written, 1 when the
 cluster cannot be reached, 2 for a bad sweep file or command line.
 """
 
 import argparse
+import contextlib
 import csv
 import hashlib
 import io
@@ -368,9 +369,39 @@ def case_metrics(maneuver, m):
     return out
 
 
+FMU_PROBLEMS = ("[ERROR]", "[DISCARD]", "[FATAL]")
+
+
+def fmu_note(log):
+    """The FMU's last error, discard or fatal message in a case's captured
+    log (fmpy prints the FMU's messages as "[STATUS] text"), after the last
+    warning before it (the FMU says there why it stopped: "the boat
+    pitch-poled ..."), or ''."""
+    lines = [x.strip() for x in log.splitlines()]
+    last = max((i for i, x in enumerate(lines) if x.startswith(FMU_PROBLEMS)), default=None)
+    if last is None:
+        return ""
+    warn = [x for x in lines[:last] if x.startswith("[WARNING]")]
+    return "; ".join(warn[-1:] + [lines[last]])
+
+
 def run_case(case, fmu_ref):
     """Simulates one case with tools/maneuvers.py and returns its row (never
-    raises: a failure is a row with its status and error)."""
+    raises: a failure is a row with its status and error). The FMU's log
+    messages of the case are captured: the number of its warnings goes to
+    `fmu_warnings`, the last error or discard message to `error`."""
+    log = io.StringIO()
+    with contextlib.redirect_stderr(log):  # tools/maneuvers.py sends them to stderr
+        row = _run_case(case, fmu_ref)
+    text = log.getvalue()
+    row["fmu_warnings"] = sum(1 for x in text.splitlines() if x.strip().startswith("[WARNING]"))
+    note = fmu_note(text)
+    if row["status"] != OK and note and note not in row["error"]:
+        row["error"] = f"{row['error']} FMU: {note}"
+    return row
+
+
+def _run_case(case, fmu_ref):
     row = {k: case[k] for k in ("case",) + PARAMS}
     row["set"] = list(case["set"])
     row.update(status=OK, error="", wall_time=NAN)
@@ -399,7 +430,8 @@ def run_case(case, fmu_ref):
 
 def failed_row(case, message):
     row = {k: case[k] for k in ("case",) + PARAMS}
-    row.update(set=list(case["set"]), status=FAILED, error=message, wall_time=NAN)
+    row.update(set=list(case["set"]), status=FAILED, error=message, wall_time=NAN,
+               fmu_warnings=None)
     return row
 
 
@@ -413,7 +445,7 @@ def columns(rows):
         for n, _ in r["set"]:
             if n not in names:
                 names.append(n)
-    names += ["status", "error", "wall_time"]
+    names += ["status", "error", "wall_time", "fmu_warnings"]
     for m in MANEUVERS:
         if any(r["maneuver"] == m for r in rows):
             names += [k for k in METRICS[m] if k not in names]

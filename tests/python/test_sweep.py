@@ -221,9 +221,14 @@ set = { "autopilot.rideHeight" = 10.0 }
     r = run([f, "--fmu", fmu_path, "--workers", 2, "--out", out])
     rows = {int(x["case"]): x for x in sw.read_table(out)}
     assert [rows[i]["status"] for i in range(3)] == ["failed", "ok", "refused"], rows
+    # fmpy's exception, then the FMU's own messages (captured from the case's log)
     assert "fmi2DoStep" in rows[0]["error"] and "discard" in rows[0]["error"]
+    assert "FMU: [WARNING]" in rows[0]["error"] and "pitch-poled" in rows[0]["error"]
+    assert int(rows[0]["fmu_warnings"]) >= 1
     assert "autopilot.rideHeight=10.0" in rows[2]["error"] and "fmi2SetReal" in rows[2]["error"]
+    assert "FMU: [ERROR]" in rows[2]["error"] and "outside [-2, 5]" in rows[2]["error"]
     assert rows[1]["error"] == "" and math.isfinite(num(rows[1]["advance"]))
+    assert rows[1]["fmu_warnings"] == "0"
     assert rows[0]["advance"] == "nan" or rows[0]["advance"] == ""
     assert "1 failed, 1 ok, 1 refused" in r.stderr
 
