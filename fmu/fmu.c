@@ -93,10 +93,12 @@ typedef enum {
 #define MASK_Reset ANY_LIVE
 #define MASK_Get AFTER_INIT
 #define MASK_Set (ST_INSTANTIATED | ST_INIT | ST_STEP_COMPLETE)
-#define MASK_FMUstate (ST_INSTANTIATED | ST_INIT | ST_STEP_COMPLETE | ST_STEP_FAILED | ST_TERMINATED)
+/* in the error state too: the standard's way out of an error is fmi2SetFMUstate of an earlier state */
+#define MASK_FMUstate ANY_LIVE
 #define MASK_SetRealInputDerivatives (ST_INSTANTIATED | ST_INIT | ST_STEP_COMPLETE)
 #define MASK_GetRealOutputDerivatives (ST_STEP_COMPLETE | ST_STEP_FAILED | ST_TERMINATED | ST_ERROR)
 #define MASK_DoStep ST_STEP_COMPLETE
+#define MASK_CancelStep 0 /* only in stepInProgress, never reached: fmi2DoStep always completes */
 #define MASK_GetStatus (ST_STEP_COMPLETE | ST_STEP_FAILED | ST_TERMINATED)
 #define MASK_GetDirectionalDerivative AFTER_INIT
 
@@ -828,9 +830,8 @@ fmi2Status fmi2DoStep(fmi2Component c, fmi2Real currentCommunicationPoint, fmi2R
 
 fmi2Status fmi2CancelStep(fmi2Component c)
 {
-    Instance *I = (Instance *)c;
-    if (!I) return fmi2Error;
-    logMessage(I, fmi2Error, "fmi2CancelStep: not supported (fmi2DoStep always completes synchronously)");
+    /* logs "illegal call sequence" in every state; there is nothing to cancel */
+    CHECK("fmi2CancelStep", MASK_CancelStep);
     return fmi2Error;
 }
 
