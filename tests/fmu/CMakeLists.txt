@@ -199,3 +199,13 @@ else()
   add_test(NAME fmu.cycles COMMAND test_cycles ${FC_FMU_PATH} 100)
   set_tests_properties(fmu.cycles PROPERTIES TIMEOUT 300 LABELS fmu)
 endif()
+
+# Fault injection: the k-th allocation of fmi2Instantiate (and of the other
+# calls that allocate) fails, for every k. The program replaces malloc and
+# friends, so it is left out of sanitizer builds (they replace them too) and
+# skips itself (77) when another allocator is in use (valgrind).
+if(NOT FC_SANITIZE AND NOT FC_TSAN)
+  fc_fmu_test(test_alloc_fail)
+  set_target_properties(test_alloc_fail PROPERTIES ENABLE_EXPORTS ON)
+  set_tests_properties(fmu.test_alloc_fail PROPERTIES SKIP_RETURN_CODE 77)
+endif()
