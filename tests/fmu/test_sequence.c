@@ -483,13 +483,8 @@ int main(int argc, char **argv)
     ft_case(&t, "call-sequence matrix: 34 functions x 6 states");
     struct timespec t0, t1;
     clock_gettime(CLOCK_MONOTONIC, &t0);
-    for (int s = 0; s < N_STATES; s++) {
-        struct timespec a, b;
-        clock_gettime(CLOCK_MONOTONIC, &a);
+    for (int s = 0; s < N_STATES; s++)
         for (int fn = 0; fn < N_FUNCTIONS; fn++) cell(&x, fn, s);
-        clock_gettime(CLOCK_MONOTONIC, &b);
-        printf("   state %-18s %.2f s\n", STATE_NAME[s], (double)(b.tv_sec - a.tv_sec) + 1e-9 * (double)(b.tv_nsec - a.tv_nsec));
-    }
     clock_gettime(CLOCK_MONOTONIC, &t1);
 
     printf("\n%-30s", "allowed (x) / refused (-)");
