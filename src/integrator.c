@@ -18,6 +18,13 @@
 #include "fc_internal.h"
 
 #define FC_MAX_INTERNAL_STEPS 200000L
+/* Smallest internal step, s: far below the fastest physical time scale
+ * (the actuators' 0.05 s time constants). A state heading out of the model's
+ * validity (a capsize or pitch-pole, where the forces grow stiff) made the
+ * non-stiff solvers creep on in ever smaller steps up to the step limit
+ * (some 6 s of computing for the 5 ms before a pitch-pole with CVODE Adams);
+ * at this floor they give up at once and the step ends in fmi2Discard. */
+#define FC_MIN_INTERNAL_STEP 1e-6
 
 struct fc_Integrator {
     fc_IntegratorDef def;
@@ -130,6 +137,7 @@ fc_Integrator *fc_IntegratorCreate(const fc_IntegratorDef *def, char *err, size_
         CHECK_SUN(ERKStepSVtolerances(in->mem, def->rtol, in->atol), "ERKStepSVtolerances");
         CHECK_SUN(ERKStepSetMaxStep(in->mem, def->maxStep), "ERKStepSetMaxStep");
         CHECK_SUN(ERKStepSetMaxNumSteps(in->mem, FC_MAX_INTERNAL_STEPS), "ERKStepSetMaxNumSteps");
+        CHECK_SUN(ERKStepSetMinStep(in->mem, FC_MIN_INTERNAL_STEP), "ERKStepSetMinStep");
     } else {
         in->mem = CVodeCreate(def->kind == FC_SOLVER_CVODE_BDF ? CV_BDF : CV_ADAMS, in->ctx);
         CHECK_PTR(in->mem, "CVodeCreate");
@@ -139,6 +147,7 @@ fc_Integrator *fc_IntegratorCreate(const fc_IntegratorDef *def, char *err, size_
         CHECK_SUN(CVodeSVtolerances(in->mem, def->rtol, in->atol), "CVodeSVtolerances");
         CHECK_SUN(CVodeSetMaxStep(in->mem, def->maxStep), "CVodeSetMaxStep");
         CHECK_SUN(CVodeSetMaxNumSteps(in->mem, FC_MAX_INTERNAL_STEPS), "CVodeSetMaxNumSteps");
+        CHECK_SUN(CVodeSetMinStep(in->mem, FC_MIN_INTERNAL_STEP), "CVodeSetMinStep");
         if (def->kind == FC_SOLVER_CVODE_BDF) {
             /* Newton iteration with a dense difference-quotient Jacobian */
             in->A = SUNDenseMatrix(def->n, def->n, in->ctx);

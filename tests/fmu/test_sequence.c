@@ -153,9 +153,7 @@ static int setup_and_enter(ctx *x, ft_inst *in)
 
 /* 60 m/s of wind on the beam with the wing sheeted in capsizes the yacht
  * (tests/python/test_sail_fmu.py): fmi2Discard. *t_failed is the start of
- * the step that failed. (cvode-adams, the default solver, takes some 10 s
- * to give up on the capsizing step, the others a fraction of a second; the
- * fmpy test runs it with the default.) */
+ * the step that failed. */
 static int capsize(ctx *x, ft_inst *in, fmi2Integer solver, double *t_failed)
 {
     const fcm_fmi2 *f = x->f;
@@ -476,8 +474,8 @@ int main(int argc, char **argv)
     x.z = ft_vr(fmu, "position.z", FCM_REAL);
     x.total_k = ft_vr(fmu, "force.total.K", FCM_REAL);
 
-    /* euler, rk4, cvode-bdf, arkode-erk */
-    const fmi2Integer solvers[] = {0, 1, 2, 4};
+    /* every solver: euler, rk4, cvode-bdf, cvode-adams, arkode-erk */
+    const fmi2Integer solvers[] = {0, 1, 2, 3, 4};
     for (size_t k = 0; k < sizeof solvers / sizeof solvers[0]; k++) case_capsize(&x, solvers[k]);
 
     ft_case(&t, "call-sequence matrix: 34 functions x 6 states");
