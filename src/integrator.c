@@ -19,12 +19,13 @@
 
 #define FC_MAX_INTERNAL_STEPS 200000L
 /* Smallest internal step, s: far below the fastest physical time scale
- * (the actuators' 0.05 s time constants). A state heading out of the model's
- * validity (a capsize or pitch-pole, where the forces grow stiff) made the
- * non-stiff solvers creep on in ever smaller steps up to the step limit
- * (some 6 s of computing for the 5 ms before a pitch-pole with CVODE Adams);
- * at this floor they give up at once and the step ends in fmi2Discard. */
-#define FC_MIN_INTERNAL_STEP 1e-6
+ * (the actuators' 0.05 s time constants). Where the state heads out of the
+ * model's validity (a capsize or pitch-pole) the forces grow stiff and CVODE
+ * Adams, a non-stiff method, crept on in steps of ~2e-7 s up to the step limit
+ * (6 s of computing for the 40 ms before a pitch-pole); at this floor it
+ * gives up at once and the step ends in fmi2Discard. (1e-6 s was too high:
+ * BDF then took another path on a calm straight run, with a drift of 1e-6 m.) */
+#define FC_MIN_INTERNAL_STEP 1e-7
 
 struct fc_Integrator {
     fc_IntegratorDef def;
