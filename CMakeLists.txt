@@ -16,12 +16,21 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 option(FC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(FC_TSAN "Build with ThreadSanitizer (for the parallel-instances test)" OFF)
+option(FC_FUZZ "Build the tests/fuzz targets as libFuzzer fuzzers (clang; tools/fuzz.sh)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Werror)
 # POSIX interfaces (dlopen, mkdtemp, pthreads, clock_gettime) in strict C11 mode.
 add_compile_definitions(_POSIX_C_SOURCE=200809L)
 if(FC_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(FC_FUZZ)
+  if(NOT CMAKE_C_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "FC_FUZZ needs clang (libFuzzer): configure with -DCMAKE_C_COMPILER=clang")
+  endif()
+  # coverage instrumentation everywhere; the fuzz targets link the fuzzer
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(FC_TSAN)

@@ -5,6 +5,7 @@
  * a duplicate, a missing or wrong unit, a malformed number or a value out of
  * range is an error naming the file, the line and the element. */
 #include <errno.h>
+#include <limits.h>
 #include <stddef.h>
 #include <stdlib.h>
 #include <string.h>
@@ -369,11 +370,28 @@ fc_Status fc_ConfigLoad(const char *path, fc_Config *out, char *err, size_t errS
         fc_SetError(err, errSize, "no configuration file given");
         return FC_ERROR;
     }
+    /* The file is read here, not by libxml2's I/O layer, which reports a
+     * missing file on stderr. */
+    size_t size = 0;
+    char *text = fc_ReadFile(path, "configuration", &size, err, errSize);
+    if (!text) return FC_ERROR;
+    fc_Status status = fc_ConfigLoadMemory(path, text, size, out, err, errSize);
+    free(text);
+    return status;
+}
+
+fc_Status fc_ConfigLoadMemory(const char *path, const char *text, size_t size, fc_Config *out, char *err,
+                              size_t errSize)
+{
+    if (!path || !path[0]) path = "configuration";
+    if (!text || size > INT_MAX) {
+        fc_SetError(err, errSize, "%s: no configuration text, or more than %d bytes", path, INT_MAX);
+        return FC_ERROR;
+    }
     fc_Config *cfg = calloc(1, sizeof *cfg);
     LoadCtx *ctx = calloc(1, sizeof *ctx);
     xmlParserCtxtPtr parser = xmlNewParserCtxt();
     xmlDocPtr doc = NULL;
-    char *text = NULL;
     fc_Status status = FC_ERROR;
     if (!cfg || !ctx || !parser) {
         fc_SetError(err, errSize, "%s: out of memory", path);
@@ -384,12 +402,8 @@ fc_Status fc_ConfigLoad(const char *path, fc_Config *out, char *err, size_t errS
     ctx->errSize = errSize;
     ctx->cfg = cfg;
 
-    /* The file is read here, not by libxml2's I/O layer, which reports a
-     * missing file on stderr; parse errors stay in the context (NOERROR,
-     * NOWARNING): the FMU must not write to the importer's stderr. */
-    size_t size = 0;
-    text = fc_ReadFile(path, "configuration", &size, err, errSize);
-    if (!text) goto done;
+    /* Parse errors stay in the context (NOERROR, NOWARNING): the FMU must
+     * not write to the importer's stderr. */
     doc = xmlCtxtReadMemory(parser, text, (int)size, path, NULL,
                             XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING);
     if (!doc) {
@@ -443,7 +457,6 @@ fc_Status fc_ConfigLoad(const char *path, fc_Config *out, char *err, size_t errS
 done:
     if (doc) xmlFreeDoc(doc);
     if (parser) xmlFreeParserCtxt(parser);
-    free(text);
     free(ctx);
     free(cfg);
     return status;

@@ -215,6 +215,13 @@ double fc_ModelEnergy(const fc_Model *model);
  * a message naming the file and `what` it was read as. */
 char *fc_ReadFile(const char *path, const char *what, size_t *size, char *err, size_t errSize);
 
+/* fc_ConfigLoad on a configuration already in memory (`size` bytes, no
+ * terminator needed): `name` stands for the file in messages and relative
+ * <mesh><file> paths are taken from its folder. fc_ConfigLoad reads the file
+ * and calls this; the fuzz target calls it directly. */
+fc_Status fc_ConfigLoadMemory(const char *name, const char *text, size_t size, fc_Config *cfg, char *err,
+                              size_t errSize);
+
 /* ---------------------------------------------------------------- messages */
 
 void fc_Log(const fc_Logger *logger, fc_LogLevel level, const char *fmt, ...)

@@ -33,6 +33,12 @@ typedef struct {
  * inconsistent orientation, flipped shell) and leaves *mesh zeroed. */
 fc_Status fc_MeshLoadSTL(const char *path, fc_Mesh *mesh, char *err, size_t errSize);
 
+/* The same on `size` bytes in memory (copied; no terminator needed); `name`
+ * stands for the file in messages. fc_MeshLoadSTL reads the file and shares
+ * the reader; the fuzz target calls this directly. */
+fc_Status fc_MeshLoadSTLMemory(const char *name, const void *data, size_t size, fc_Mesh *mesh, char *err,
+                               size_t errSize);
+
 /* Builds a mesh from arrays (copied) and runs the same checks. `name` names
  * the source in messages. */
 fc_Status fc_MeshFromArrays(const char *name, const double (*vert)[3], int nvert, const int (*tri)[3], int ntri,

@@ -591,6 +591,9 @@ static fc_Status readAscii(const char *path, const char *buf, size_t size, Soup 
     return FC_OK;
 }
 
+static fc_Status loadBuffer(const char *path, const char *buf, size_t size, fc_Mesh *mesh, char *err,
+                            size_t errSize);
+
 fc_Status fc_MeshLoadSTL(const char *path, fc_Mesh *mesh, char *err, size_t errSize)
 {
     if (!mesh) {
@@ -605,6 +608,40 @@ fc_Status fc_MeshLoadSTL(const char *path, fc_Mesh *mesh, char *err, size_t errS
     size_t size = 0;
     char *buf = fc_ReadFile(path, "mesh", &size, err, errSize);
     if (!buf) return FC_ERROR;
+    fc_Status st = loadBuffer(path, buf, size, mesh, err, errSize);
+    free(buf);
+    return st;
+}
+
+fc_Status fc_MeshLoadSTLMemory(const char *name, const void *data, size_t size, fc_Mesh *mesh, char *err,
+                               size_t errSize)
+{
+    if (!mesh) {
+        fc_SetError(err, errSize, "fc_MeshLoadSTLMemory: no mesh to fill");
+        return FC_ERROR;
+    }
+    memset(mesh, 0, sizeof *mesh);
+    if (!name || !name[0]) name = "mesh";
+    if (!data && size > 0) {
+        fc_SetError(err, errSize, "%s: no data", name);
+        return FC_ERROR;
+    }
+    /* the ASCII reader needs a terminator after the last number (strtod) */
+    char *buf = malloc(size + 1);
+    if (!buf) {
+        fc_SetError(err, errSize, "%s: out of memory for %zu bytes", name, size);
+        return FC_ERROR;
+    }
+    if (size > 0) memcpy(buf, data, size);
+    buf[size] = '\0';
+    fc_Status st = loadBuffer(name, buf, size, mesh, err, errSize);
+    free(buf);
+    return st;
+}
+
+/* Reads `size` bytes at buf (followed by a NUL) into *mesh (zeroed on entry). */
+static fc_Status loadBuffer(const char *path, const char *buf, size_t size, fc_Mesh *mesh, char *err, size_t errSize)
+{
     Soup soup = {NULL, 0, 0};
     fc_Status st = FC_ERROR;
     const unsigned char *ub = (const unsigned char *)buf;
@@ -633,7 +670,6 @@ fc_Status fc_MeshLoadSTL(const char *path, fc_Mesh *mesh, char *err, size_t errS
                     path, (unsigned long long)count, (unsigned long long)count,
                     (unsigned long long)(84 + 50 * count), size);
     }
-    free(buf);
     if (st == FC_OK) st = checkFinite(path, soup.xyz, soup.n, err, errSize);
     if (st == FC_OK) st = buildMesh(path, soup.xyz, soup.n, mesh, err, errSize);
     free(soup.xyz);
