@@ -1168,6 +1168,70 @@ static void writeSnapshot(Writer *w, const Snapshot *s)
     putI64(w, m->stepCount);
 }
 
+/* true if every parameter and input of (def, in) is finite and in its
+ * variable's range, as fmi2SetReal and fmi2SetInteger would require */
+static bool validValues(const fc_ModelDef *def, const fc_Inputs *in)
+{
+    Instance *tmp = calloc(1, sizeof *tmp); /* realRef and getInteger read through an instance */
+    if (!tmp) return false;
+    tmp->def = *def;
+    tmp->in = *in;
+    bool ok = true;
+    for (fmi2ValueReference vr = 0; ok && vr < VR_COUNT; vr++) {
+        const VarInfo *v = &VARS[vr];
+        if (v->causality == OUTPUT) continue;
+        if (v->type == T_REAL) {
+            double x = *realRef(tmp, vr);
+            ok = isfinite(x) && x >= v->min && x <= v->max;
+        } else if (v->type == T_INTEGER) {
+            fmi2Integer x = getInteger(tmp, vr);
+            ok = x >= v->min && x <= v->max;
+        }
+    }
+    free(tmp);
+    return ok;
+}
+
+/* A deserialized state is checked as strictly as the calls that could have
+ * produced it check their arguments: one state of the state machine, a model
+ * in every state after initialisation (the instance steps it), values in
+ * range, finite times, the model's time that of the instance where it will
+ * step. Found by fuzzing: a state claiming "step complete" without a model
+ * made the next fmi2DoStep dereference NULL, and unchecked values (a
+ * maxStep of 1e-300, a model time of -1e300) made it run for ever. */
+static bool validSnapshot(const Snapshot *s)
+{
+    switch (s->state) {
+    case ST_INSTANTIATED:
+        if (s->hasModel) return false;
+        break;
+    case ST_INIT: break;
+    case ST_STEP_COMPLETE:
+    case ST_STEP_FAILED:
+    case ST_TERMINATED:
+        if (!s->hasModel) return false;
+        break;
+    default: return false; /* ST_ERROR is never saved; no combinations of states */
+    }
+    const fc_ModelDef *d = &s->def;
+    const fc_ModelState *m = &s->model;
+    if (!validValues(d, &s->in) || !(isfinite(d->tolerance) && d->tolerance > 0.0 && d->tolerance < 1.0) ||
+        d->excluded != 0)
+        return false;
+    if (!isfinite(s->startTime) || !isfinite(s->time) || !isfinite(s->lastSuccessfulTime) || s->time < s->startTime ||
+        (s->stopTimeDefined && !(isfinite(s->stopTime) && s->stopTime >= s->startTime)))
+        return false;
+    if (!s->hasModel) return true;
+    if (!validValues(d, &m->inputs) || !isfinite(m->time) || !isfinite(m->frozenThrust) || m->rhsCount < 0 ||
+        m->stepCount < 0 || (m->thrustFrozen != 0 && m->thrustFrozen != 1))
+        return false;
+    for (int i = 0; i < FC_NSTATE; i++)
+        if (!isfinite(m->y[i])) return false;
+    if ((s->state & (ST_INIT | ST_STEP_COMPLETE)) && fabs(m->time - s->time) > 1e-9 * fmax(1.0, fabs(s->time)))
+        return false;
+    return true;
+}
+
 static bool readSnapshot(Reader *r, Snapshot *s)
 {
     memset(s, 0, sizeof *s);
@@ -1208,7 +1272,7 @@ static bool readSnapshot(Reader *r, Snapshot *s)
     m->frozenThrust = getF64(r);
     m->rhsCount = (long)getI64(r);
     m->stepCount = (long)getI64(r);
-    return r->ok && r->pos == r->n && (s->state & MASK_FMUstate);
+    return r->ok && r->pos == r->n && validSnapshot(s);
 }
 
 fmi2Status fmi2SerializedFMUstateSize(fmi2Component c, fmi2FMUstate FMUstate, size_t *size)

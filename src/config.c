@@ -403,9 +403,11 @@ fc_Status fc_ConfigLoadMemory(const char *path, const char *text, size_t size, f
     ctx->cfg = cfg;
 
     /* Parse errors stay in the context (NOERROR, NOWARNING): the FMU must
-     * not write to the importer's stderr. */
-    doc = xmlCtxtReadMemory(parser, text, (int)size, path, NULL,
-                            XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING);
+     * not write to the importer's stderr. The file is read as UTF-8 whatever
+     * it declares (IGNORE_ENC): libxml2 reports a failed conversion from
+     * another encoding on stderr, outside the context (found by fuzzing). */
+    doc = xmlCtxtReadMemory(parser, text, (int)size, path, "UTF-8",
+                            XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING | XML_PARSE_IGNORE_ENC);
     if (!doc) {
         const xmlError *e = xmlCtxtGetLastError(parser);
         if (e && e->message) {

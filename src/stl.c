@@ -41,6 +41,11 @@ _Static_assert(sizeof(float) == 4, "binary STL needs 32-bit IEEE floats");
  * edge is taken as zero-area (collinear vertices). */
 #define FC_DEGENERATE_RATIO 1e-12
 
+/* Largest coordinate accepted [m]: areas and volumes of anything larger
+ * overflow (a tetrahedron of 1e103 m had an infinite volume and was accepted;
+ * found with the fuzz target's mesh checks). */
+#define FC_STL_MAX_COORD 1e9
+
 /* ------------------------------------------------------------ small helpers */
 
 /* Triangle soup: 9 coordinates [m] per facet, v0 v1 v2. */
@@ -372,7 +377,7 @@ static fc_Status buildMesh(const char *name, const double *xyz, int nfacet, fc_M
     double tiny = 1e-12 * diag * diag * diag; /* [m^3] */
     for (int s = 0; s < nshell; s++) {
         const ShellInfo *si = &info[s];
-        if (si->volume < -tiny || si->volume <= tiny) {
+        if (!(si->volume > tiny)) { /* flipped, empty, or NaN */
             fc_SetError(err, errSize,
                         "%s: %s: the closed shell of %d facets (from facet %d, bounding box x %.6g..%.6g, "
                         "y %.6g..%.6g, z %.6g..%.6g m) has signed volume %.6g m^3%s",
@@ -384,6 +389,10 @@ static fc_Status buildMesh(const char *name, const double *xyz, int nfacet, fc_M
             goto fail;
         }
         m.volume += si->volume;
+    }
+    if (!isfinite(m.volume)) { /* unreachable with coordinates within FC_STL_MAX_COORD; kept as a guard */
+        fc_SetError(err, errSize, "%s: the enclosed volume overflows", name);
+        goto fail;
     }
     /* number the shells by position (see the head of the file) */
     qsort(info, (size_t)nshell, sizeof *info, cmpShell);
@@ -416,12 +425,19 @@ done:
 static fc_Status checkFinite(const char *name, const double *xyz, int nfacet, char *err, size_t errSize)
 {
     for (int f = 0; f < nfacet; f++)
-        for (int k = 0; k < 9; k++)
-            if (!isfinite(xyz[9 * (size_t)f + (size_t)k])) {
+        for (int k = 0; k < 9; k++) {
+            double x = xyz[9 * (size_t)f + (size_t)k];
+            if (!isfinite(x)) {
                 fc_SetError(err, errSize, "%s: facet %d: vertex %d has a NaN or Inf coordinate (%g)", name, f + 1,
-                            k / 3 + 1, xyz[9 * (size_t)f + (size_t)k]);
+                            k / 3 + 1, x);
                 return FC_ERROR;
             }
+            if (fabs(x) > FC_STL_MAX_COORD) {
+                fc_SetError(err, errSize, "%s: facet %d: vertex %d has a coordinate of %g m, beyond +-%g m", name,
+                            f + 1, k / 3 + 1, x, FC_STL_MAX_COORD);
+                return FC_ERROR;
+            }
+        }
     return FC_OK;
 }
 

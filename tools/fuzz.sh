@@ -5,6 +5,8 @@
 #   tools/fuzz.sh TARGET [SECONDS] [extra libFuzzer options]
 #     TARGET: config | stl | fmi; SECONDS: wall time (default 600)
 #
+# Run one target at a time per tree (the build step is not safe to run
+# concurrently on build-fuzz/); start a second one after the first is fuzzing.
 # New inputs go to build-fuzz/corpus/TARGET (the committed corpus in
 # tests/fuzz/corpus/TARGET is only read); crashes to build-fuzz/artifacts/.
 # To fold new interesting inputs into the committed corpus, keeping it small:
@@ -19,14 +21,16 @@ CMAKE=/usr/bin/cmake
 [ -x "$CMAKE" ] || CMAKE="$(command -v cmake)"
 CC="${CC:-$(command -v clang || command -v clang-14)}"
 BUILD="$ROOT/build-fuzz"
-"$CMAKE" -S "$ROOT" -B "$BUILD" -DFC_FUZZ=ON -DCMAKE_C_COMPILER="$CC" -DCMAKE_BUILD_TYPE=RelWithDebInfo > "$BUILD.log" 2>&1 ||
-  { tail -n 30 "$BUILD.log" >&2; exit 1; }
-"$CMAKE" --build "$BUILD" -j2 --target "fuzz_$TARGET" >> "$BUILD.log" 2>&1 || { tail -n 30 "$BUILD.log" >&2; exit 1; }
+LOG="$BUILD/build-$TARGET.log"
+mkdir -p "$BUILD"
+"$CMAKE" -S "$ROOT" -B "$BUILD" -DFC_FUZZ=ON -DCMAKE_C_COMPILER="$CC" -DCMAKE_BUILD_TYPE=RelWithDebInfo > "$LOG" 2>&1 ||
+  { tail -n 30 "$LOG" >&2; exit 1; }
+"$CMAKE" --build "$BUILD" -j2 --target "fuzz_$TARGET" >> "$LOG" 2>&1 || { tail -n 30 "$LOG" >&2; exit 1; }
 mkdir -p "$BUILD/corpus/$TARGET" "$BUILD/artifacts"
 case "$TARGET" in
   config) LIMITS=(-max_len=16384 -dict="$ROOT/tests/fuzz/config.dict") ;;
   stl) LIMITS=(-max_len=4096 -dict="$ROOT/tests/fuzz/stl.dict") ;;
-  fmi) LIMITS=(-max_len=512) ;;
+  fmi) LIMITS=(-max_len=768 -len_control=0) ;;
 esac
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}"

@@ -21,12 +21,14 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     static const char dummy = '\0';
     if (size > (1u << 20)) return 0; /* bounded cost per input */
+    FUZZ_NO_XML_STDERR();
     char err[FC_MESSAGE_MAX];
     err[0] = '\0';
     fc_Config *cfg = calloc(1, sizeof *cfg);
     if (!cfg) return 0;
     fc_Status st = fc_ConfigLoadMemory(NAME, size ? (const char *)data : &dummy, size, cfg, err, sizeof err);
     FUZZ_CHECK(memchr(err, '\0', sizeof err) != NULL);
+    if (getenv("FUZZ_VERBOSE")) fprintf(stderr, "%s\n", st == FC_OK ? "accepted" : err);
     if (st != FC_OK) {
         FUZZ_CHECK(strncmp(err, NAME, strlen(NAME)) == 0);
     } else {

@@ -13,7 +13,7 @@
  * The sequence always ends with the FMU states freed and fmi2FreeInstance, so
  * the leak checker sees anything the FMU forgot.
  *
- * Cost is bounded: at most MAX_INPUT bytes, MAX_OPS calls, MAX_STEPS
+ * Cost is bounded: at most FUZZ_MAX_INPUT bytes, MAX_OPS calls, MAX_STEPS
  * fmi2DoStep calls and MAX_SIM_TIME simulated seconds per input, MAX_LOADS
  * configuration loads (each one reads yacht.xml and builds the hull).
  *
@@ -36,10 +36,10 @@
 #include "fmi2Functions.h"
 #include "fuzz_check.h"
 
-#define MAX_INPUT 4096
+#define FUZZ_MAX_INPUT 4096
 #define MAX_OPS 96
 #define MAX_STEPS 12
-#define MAX_SIM_TIME 1.5 /* [s] */
+#define MAX_SIM_TIME 0.5 /* [s] */
 #define MAX_LOADS 2
 #define NSLOT 2
 
@@ -395,9 +395,12 @@ static void opSerialize(Run *r)
     if (s == fmi2OK) {
         unsigned nmut = u8(&r->in) % 5;
         for (unsigned k = 0; k < nmut; k++) {
-            size_t pos = ((size_t)u8(&r->in) << 8 | u8(&r->in)) % (size + extra);
+            size_t hi = u8(&r->in);
+            size_t pos = (hi << 8 | u8(&r->in)) % (size + extra);
             unsigned op = u8(&r->in);
-            if (op & 1)
+            if ((op & 3) == 3) /* 8 raw bytes from the input: a whole double or counter */
+                for (size_t j = 0; j < 8 && pos + j < size + extra; j++) buf[pos + j] = (fmi2Byte)u8(&r->in);
+            else if (op & 1)
                 buf[pos] = (fmi2Byte)(op >> 1);
             else
                 buf[pos] ^= (fmi2Byte)(1u << (op >> 1) % 8);
@@ -435,7 +438,9 @@ static void opStatus(Run *r)
 
 static void opUnsupported(Run *r)
 {
-    fmi2ValueReference vr[2] = {pickRef(&r->in, T_REAL), pickRef(&r->in, T_REAL)};
+    fmi2ValueReference vr[2];
+    vr[0] = pickRef(&r->in, T_REAL); /* one at a time: the order of reading the input is fixed */
+    vr[1] = pickRef(&r->in, T_REAL);
     fmi2Integer order[2] = {1, 2};
     fmi2Real v[2] = {0.0, 1.0}, dv[2] = {1.0, 0.0};
     switch (u8(&r->in) % 4) {
@@ -509,7 +514,8 @@ static void badInstantiate(unsigned kind, const fmi2CallbackFunctions *cb, const
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
-    if (size > MAX_INPUT) return 0;
+    if (size > FUZZ_MAX_INPUT) return 0;
+    FUZZ_NO_XML_STDERR();
     Run run;
     Run *r = &run;
     memset(r, 0, sizeof *r);

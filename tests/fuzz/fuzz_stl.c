@@ -78,6 +78,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     memset(&m, 0xa5, sizeof m); /* the reader must zero it */
     fc_Status st = fc_MeshLoadSTLMemory(NAME, data, size, &m, err, sizeof err);
     FUZZ_CHECK(memchr(err, '\0', sizeof err) != NULL);
+    if (getenv("FUZZ_VERBOSE")) fprintf(stderr, "%s\n", st == FC_OK ? "accepted" : err);
     if (st != FC_OK) {
         FUZZ_CHECK(strncmp(err, NAME, strlen(NAME)) == 0);
         FUZZ_CHECK(m.vert == NULL && m.tri == NULL && m.shell == NULL && m.nvert == 0 && m.ntri == 0);
