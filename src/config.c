@@ -209,7 +209,11 @@ static bool parseLeaf(LoadCtx *ctx, xmlNode *node, const Leaf *leaf)
     size_t len = strlen(s);
     while (len > 0 && (s[len - 1] == ' ' || s[len - 1] == '\t' || s[len - 1] == '\n' || s[len - 1] == '\r'))
         len--;
-    if (len >= sizeof value) len = sizeof value - 1;
+    if (len >= sizeof value) { /* never cut silently: a shorter path or number would be another one */
+        fc_SetError(ctx->err, ctx->errSize, "%s:%ld: element <%s>: value longer than %zu characters", ctx->file, line,
+                    leaf->path, sizeof value - 1);
+        goto done;
+    }
     memcpy(value, s, len);
     value[len] = '\0';
 
