@@ -4,13 +4,15 @@
 #
 #   tools/fuzz.sh TARGET [SECONDS] [extra libFuzzer options]
 #     TARGET: config | stl | fmi; SECONDS: wall time (default 600)
+#   tools/fuzz.sh TARGET merge
+#     adds to tests/fuzz/corpus/TARGET the fewest inputs of
+#     build-fuzz/corpus/TARGET that reach every edge the committed ones do not
+#     (greedy set cover on edges: keeps the corpus and its ctest replay small)
 #
 # Run one target at a time per tree (the build step is not safe to run
 # concurrently on build-fuzz/); start a second one after the first is fuzzing.
 # New inputs go to build-fuzz/corpus/TARGET (the committed corpus in
 # tests/fuzz/corpus/TARGET is only read); crashes to build-fuzz/artifacts/.
-# To fold new interesting inputs into the committed corpus, keeping it small:
-#   build-fuzz/bin/fuzz_TARGET -merge=1 tests/fuzz/corpus/TARGET build-fuzz/corpus/TARGET
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 TARGET="${1:?usage: tools/fuzz.sh config|stl|fmi [SECONDS] [libFuzzer options]}"
@@ -27,6 +29,41 @@ mkdir -p "$BUILD"
   { tail -n 30 "$LOG" >&2; exit 1; }
 "$CMAKE" --build "$BUILD" -j2 --target "fuzz_$TARGET" >> "$LOG" 2>&1 || { tail -n 30 "$LOG" >&2; exit 1; }
 mkdir -p "$BUILD/corpus/$TARGET" "$BUILD/artifacts"
+if [ "$SECONDS_TOTAL" = merge ]; then
+  # 1. libFuzzer's merge (edges only) of the committed and the new inputs;
+  # 2. the edges of each input alone; 3. a greedy set cover on top of the
+  # committed inputs: the fewest new inputs that reach every edge.
+  BIN="$BUILD/bin/fuzz_$TARGET"
+  TMP="$(mktemp -d)"
+  trap 'rm -rf "$TMP"' EXIT
+  mkdir -p "$TMP/merged" "$TMP/cov"
+  "$BIN" -merge=1 -use_counters=0 "$TMP/merged" "$ROOT/tests/fuzz/corpus/$TARGET" "$BUILD/corpus/$TARGET" 2>&1 |
+    grep 'MERGE-OUTER: [0-9]* new' || true
+  edges() { # file -> the edges it reaches, one line
+    local d; d="$(mktemp -d "$TMP/one.XXXX")"; mkdir "$d/in" "$d/out"; cp "$1" "$d/in/"
+    "$BIN" -merge=1 -use_counters=0 -merge_control_file="$d/mcf" "$d/out" "$d/in" > /dev/null 2>&1 || true
+    grep '^COV' "$d/mcf" | cut -d' ' -f3- > "$2"; rm -rf "$d"
+  }
+  for f in "$ROOT/tests/fuzz/corpus/$TARGET"/*; do edges "$f" "$TMP/cov/committed:$(basename "$f")"; done
+  for f in "$TMP/merged"/*; do edges "$f" "$TMP/cov/new:$(basename "$f")"; done
+  python3 - "$TMP/cov" "$TMP/merged" "$ROOT/tests/fuzz/corpus/$TARGET" <<'PY'
+import os, shutil, sys
+covdir, merged, corpus = sys.argv[1:]
+cov = {f: set(open(os.path.join(covdir, f)).read().split()) for f in os.listdir(covdir)}
+have = set().union(*(c for f, c in cov.items() if f.startswith("committed:")))
+new = {f[4:]: c for f, c in cov.items() if f.startswith("new:")}
+added = 0
+while True:
+    best = max(new, key=lambda f: (len(new[f] - have), -os.path.getsize(os.path.join(merged, f))), default=None)
+    if best is None or not new[best] - have:
+        break
+    have |= new.pop(best)
+    shutil.copy(os.path.join(merged, best), os.path.join(corpus, best))
+    added += 1
+print(f"fuzz: {added} inputs added to {corpus}; {len(have)} edges reached")
+PY
+  exit 0
+fi
 case "$TARGET" in
   config) LIMITS=(-max_len=16384 -dict="$ROOT/tests/fuzz/config.dict") ;;
   stl) LIMITS=(-max_len=4096 -dict="$ROOT/tests/fuzz/stl.dict") ;;
