@@ -7,8 +7,10 @@ target_include_directories(FoilingCatamaran PRIVATE
 # libc, libm and libxml2 remain as run-time dependencies.
 target_link_libraries(FoilingCatamaran PRIVATE foilcat_model)
 target_link_options(FoilingCatamaran PRIVATE
-  -Wl,--exclude-libs,ALL -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/exports.map
-  -Wl,--as-needed -Wl,--no-undefined)
+  -Wl,--exclude-libs,ALL -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/exports.map -Wl,--as-needed)
+if(NOT FC_FUZZ) # clang's sanitizer runtime is the executable's, not linked into a shared library
+  target_link_options(FoilingCatamaran PRIVATE -Wl,--no-undefined)
+endif()
 set_target_properties(FoilingCatamaran PROPERTIES PREFIX "" LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/exports.map
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 
