@@ -1196,9 +1196,11 @@ static bool validValues(const fc_ModelDef *def, const fc_Inputs *in)
  * produced it check their arguments: one state of the state machine, a model
  * in every state after initialisation (the instance steps it), values in
  * range, finite times, the model's time that of the instance where it will
- * step. Found by fuzzing: a state claiming "step complete" without a model
- * made the next fmi2DoStep dereference NULL, and unchecked values (a
- * maxStep of 1e-300, a model time of -1e300) made it run for ever. */
+ * step. Found with the FMI fuzz target (a hand-made input of its corpus,
+ * crash_deserialized_step_complete_without_model): a state claiming "step
+ * complete" without a model made the next fmi2DoStep dereference NULL. The
+ * value checks refuse what no fmi2Set* call accepts, e.g. a maxStep of
+ * 1e-300 that would make the next fmi2DoStep run practically for ever. */
 static bool validSnapshot(const Snapshot *s)
 {
     switch (s->state) {

@@ -41,9 +41,9 @@ _Static_assert(sizeof(float) == 4, "binary STL needs 32-bit IEEE floats");
  * edge is taken as zero-area (collinear vertices). */
 #define FC_DEGENERATE_RATIO 1e-12
 
-/* Largest coordinate accepted [m]: areas and volumes of anything larger
- * overflow (a tetrahedron of 1e103 m had an infinite volume and was accepted;
- * found with the fuzz target's mesh checks). */
+/* Largest coordinate accepted [m]: volumes of much larger meshes overflow (a
+ * tetrahedron of 1e103 m was accepted with an infinite volume; found by the
+ * mesh checks of the STL fuzz target on hand-made inputs). */
 #define FC_STL_MAX_COORD 1e9
 
 /* ------------------------------------------------------------ small helpers */
