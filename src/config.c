@@ -10,6 +10,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include <libxml/encoding.h>
 #include <libxml/parser.h>
 #include <libxml/tree.h>
 
@@ -409,8 +410,19 @@ fc_Status fc_ConfigLoadMemory(const char *path, const char *text, size_t size, f
     /* Parse errors stay in the context (NOERROR, NOWARNING): the FMU must
      * not write to the importer's stderr. The file is read as UTF-8 whatever
      * it declares (IGNORE_ENC): libxml2 reports a failed conversion from
-     * another encoding on stderr, outside the context (found by fuzzing). */
-    doc = xmlCtxtReadMemory(parser, text, (int)size, path, "UTF-8",
+     * another encoding on stderr, outside the context (found by fuzzing).
+     * A byte-order mark or first bytes of UTF-16/32 or EBCDIC would still
+     * make libxml2 convert, so such a file is refused here. (Naming "UTF-8"
+     * as the encoding instead crashes libxml2 2.9.14 when an allocation of
+     * its encoding switch fails: found by fmu.test_alloc_fail.) */
+    const unsigned char *head = (const unsigned char *)text;
+    xmlCharEncoding enc = size >= 4 ? xmlDetectCharEncoding(head, 4) : XML_CHAR_ENCODING_NONE;
+    if (enc != XML_CHAR_ENCODING_NONE && enc != XML_CHAR_ENCODING_UTF8) {
+        fc_SetError(err, errSize, "%s:1: cannot read the configuration: not UTF-8 (its first bytes are %s)", path,
+                    xmlGetCharEncodingName(enc) ? xmlGetCharEncodingName(enc) : "another encoding");
+        goto done;
+    }
+    doc = xmlCtxtReadMemory(parser, text, (int)size, path, NULL,
                             XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING | XML_PARSE_IGNORE_ENC);
     if (!doc) {
         const xmlError *e = xmlCtxtGetLastError(parser);

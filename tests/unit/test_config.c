@@ -138,6 +138,16 @@ int main(void)
     expectError(&c, base, "<min unit=\"deg\">-35</min>|<max unit=\"deg\">35</max>",
                 "<min unit=\"deg\">0</min>|<max unit=\"deg\">0</max>", limits, 1, false);
 
+    /* a UTF-16 file (byte-order mark FF FE, then "<?"): refused with the
+     * encoding named, before libxml2 would convert it */
+    const char utf16[] = "\xff\xfe<\0?\0x\0m\0l\0";
+    memset(&cfg, 0, sizeof cfg);
+    CHECK_TRUE(&c, fc_ConfigLoadMemory("utf16.xml", utf16, sizeof utf16 - 1, &cfg, err, sizeof err) == FC_ERROR,
+               "a UTF-16 file is refused");
+    CHECK_TRUE(&c, strstr(err, "utf16.xml:1:") != NULL && strstr(err, "not UTF-8") != NULL &&
+                       strstr(err, "UTF-16") != NULL,
+               "the message names the file and the encoding: %s", err);
+
     memset(&cfg, 0, sizeof cfg);
     CHECK_TRUE(&c, fc_ConfigLoad("/nonexistent/yacht.xml", &cfg, err, sizeof err) == FC_ERROR, "missing file");
     CHECK_TRUE(&c, strstr(err, "/nonexistent/yacht.xml") != NULL, "names the missing file: %s", err);
