@@ -161,6 +161,9 @@ for fn in "${MAN_FN[@]}"; do
 done
 MAN+=("zigzag-20-20|zigzag|zigzag --foils none --rudder 20 --heading 20 --speed 7.717")
 
+# runs of an earlier main job with other speeds would join this one's report
+rm -f "$RES"/turning-circle-Fn*.csv "$RES"/turning-circle-Fn*.json "$RES"/turning-circle-Fn*.png \
+      "$RES"/zigzag-*.csv "$RES"/zigzag-*.json "$RES"/zigzag-*.png
 MAN_TMP="$(mktemp -d)"
 trap 'rm -rf "$MAN_TMP"' EXIT
 run_maneuver() {  # name, foilcat arguments...
