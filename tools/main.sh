@@ -57,50 +57,13 @@ done
 
 if [ "${#ran[@]}" -gt 0 ]; then
   # The metrics table: one block per scenario, one row per metric.
-  "$PY" - "$RES" "${ran[@]}" <<'PYEOF'
+  "$PY" - "$ROOT/tools" "$RES" "${ran[@]}" <<'PYEOF'
 import json, os, sys
 
-res, names = sys.argv[1], sys.argv[2:]
+sys.path.insert(0, sys.argv[1])
+from report_page import flatten, fmt, units_of  # noqa: E402
 
-def fmt(v):
-    if isinstance(v, bool):
-        return "true" if v else "false"
-    if isinstance(v, int):
-        return str(v)
-    if v is None:
-        return "n/a"
-    if isinstance(v, float):
-        return f"{v:.6g}"
-    if isinstance(v, (list, dict)):
-        return json.dumps(v)
-    return str(v)
-
-def units_of(path):
-    """metric -> unit from the master's table ("  key  value unit" lines)."""
-    units = {}
-    try:
-        with open(path) as f:
-            lines = f.read().splitlines()
-    except OSError:
-        return units
-    group = ""
-    for line in lines[1:]:
-        parts = line.split()
-        if len(parts) == 1 and not line.startswith("    "):
-            group = parts[0].rstrip(":") + "."
-        elif len(parts) >= 2:
-            key = parts[0]
-            units[key] = " ".join(parts[2:])
-            units[group + key] = units[key]
-    return units
-
-def flatten(prefix, d):
-    for key, value in d.items():
-        full = f"{prefix}{key}"
-        if isinstance(value, dict):
-            yield from flatten(full + ".", value)
-        else:
-            yield full, value
+res, names = sys.argv[2], sys.argv[3:]
 
 rows = []
 for name in names:
@@ -116,7 +79,7 @@ for name in names:
     units = units_of(os.path.join(res, name + ".txt"))
     for key, value in flatten("", metrics):
         unit = units.get(key, units.get(key.rsplit(".", 1)[-1], ""))
-        rows.append((name, key, fmt(value), unit))
+        rows.append((name, key, fmt(value, ".6g"), unit))
 
 heads = ("scenario", "metric", "value", "unit")
 w = [max([len(heads[i])] + [len(r[i]) for r in rows]) for i in range(4)]

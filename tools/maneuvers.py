@@ -813,6 +813,16 @@ UNITS = {
 }
 
 
+def is_number_cell(s):
+    """True for a table cell that holds a number (or "n/a" in its place):
+    such cells are right-aligned in the tables of the tools."""
+    try:
+        float(s)
+        return True
+    except ValueError:
+        return s == "n/a"
+
+
 def fmt(v, spec=".6g"):
     if v is None or (isinstance(v, float) and not math.isfinite(v)):
         return "n/a"

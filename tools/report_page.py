@@ -228,14 +228,6 @@ def image(path, caption):
     return ("img", path, caption)
 
 
-def _numeric(s):
-    try:
-        float(s)
-        return True
-    except ValueError:
-        return s == "n/a"
-
-
 def render_md(blocks, title):
     out = [f"# {title}", ""]
     for b in blocks:
@@ -253,7 +245,7 @@ def render_md(blocks, title):
                 out += [f"**{b.caption}**", ""]
             cells = lambda r: [str(c).replace("|", "\\|") for c in r]  # noqa: E731
             out.append("| " + " | ".join(cells(b.columns)) + " |")
-            out.append("|" + "|".join("---:" if i and all(_numeric(str(r[i])) for r in b.rows)
+            out.append("|" + "|".join("---:" if i and all(mv.is_number_cell(str(r[i])) for r in b.rows)
                                       else "---" for i in range(len(b.columns))) + "|")
             for r in b.rows:
                 out.append("| " + " | ".join(cells(r)) + " |")
@@ -302,7 +294,7 @@ def render_html(blocks, title):
                     if isinstance(c, Mark):
                         cls = {PASS: "pass", FAIL: "fail"}.get(c.status, "na")
                     else:
-                        cls = "num" if _numeric(str(c)) else ""
+                        cls = "num" if mv.is_number_cell(str(c)) else ""
                     attr = f' class="{cls}"' if cls else ""
                     tds.append(f"<td{attr}>{e(str(c))}</td>")
                 out.append("<tr>" + "".join(tds) + "</tr>")

@@ -274,7 +274,7 @@ def write_table(outdir, stem, columns, rows, title, specs=None, notes=(), shown=
     def show(items):
         out = []
         for i, s in enumerate(items):
-            out.append(s.ljust(width[i]) if i == 0 or not _numeric(s) else s.rjust(width[i]))
+            out.append(s.ljust(width[i]) if i == 0 or not mv.is_number_cell(s) else s.rjust(width[i]))
         return "| " + " | ".join(out) + " |"
 
     text = [title, line, show(columns), line] + [show(x) for x in cells] + [line]
@@ -284,14 +284,6 @@ def write_table(outdir, stem, columns, rows, title, specs=None, notes=(), shown=
     say()
     say(text)
     return text
-
-
-def _numeric(s):
-    try:
-        float(s)
-        return True
-    except ValueError:
-        return s == "n/a"
 
 
 def read_table(path):
