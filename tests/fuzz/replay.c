@@ -10,34 +10,17 @@
 #include <string.h>
 #include <sys/stat.h>
 
+#include "fc_internal.h" /* fc_ReadFile */
+
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
 static int replayFile(const char *path)
 {
-    FILE *f = fopen(path, "rb");
-    if (!f) {
-        fprintf(stderr, "replay: cannot open %s\n", path);
-        return -1;
-    }
-    size_t cap = 4096, n = 0;
-    uint8_t *buf = malloc(cap);
-    while (buf) {
-        n += fread(buf + n, 1, cap - n, f);
-        if (n < cap) break;
-        uint8_t *p = realloc(buf, 2 * cap);
-        if (!p) {
-            free(buf);
-            buf = NULL;
-            break;
-        }
-        buf = p;
-        cap *= 2;
-    }
-    int bad = !buf || ferror(f);
-    fclose(f);
-    if (bad) {
-        fprintf(stderr, "replay: cannot read %s\n", path);
-        free(buf);
+    char err[512];
+    size_t n = 0;
+    char *buf = fc_ReadFile(path, "corpus file", &n, err, sizeof err);
+    if (!buf) {
+        fprintf(stderr, "replay: %s\n", err);
         return -1;
     }
     /* a copy of exactly n bytes, so that reads past the end are caught */
