@@ -14,6 +14,7 @@ target_link_libraries(fcm_metrics PUBLIC m)
 # fcm_inputs: input signals from a CSV file (the `run` scenario).
 add_library(fcm_inputs STATIC inputs.c)
 target_include_directories(fcm_inputs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(fcm_inputs PUBLIC fcm_import)  # fcm_seterr
 
 # foilcat: the C master (scenarios, CSV, metrics as table or JSON).
 add_executable(foilcat foilcat.c sim.c report.c)

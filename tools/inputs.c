@@ -1,9 +1,9 @@
 /* foilcat: input signals from a CSV file (see inputs.h). */
 #include "inputs.h"
+#include "fmi_import.h" /* fcm_seterr */
 
 #include <errno.h>
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -11,15 +11,6 @@
 #if defined(__GNUC__)
 __attribute__((format(printf, 3, 4)))
 #endif
-static void fcm_inputs_err(char *err, size_t errlen, const char *fmt, ...)
-{
-    if (err == NULL || errlen == 0) return;
-    va_list ap;
-    va_start(ap, fmt);
-    (void)vsnprintf(err, errlen, fmt, ap);
-    va_end(ap);
-}
-
 void fcm_inputs_free(fcm_inputs *in)
 {
     free(in->line);
@@ -78,7 +69,7 @@ int fcm_inputs_read(const char *path, fcm_inputs *in, char *err, size_t errlen)
     memset(in, 0, sizeof *in);
     FILE *f = fopen(path, "r");
     if (f == NULL) {
-        fcm_inputs_err(err, errlen, "cannot open the inputs file '%s': %s", path, strerror(errno));
+        fcm_seterr(err, errlen, "cannot open the inputs file '%s': %s", path, strerror(errno));
         return -1;
     }
     int rc = -1;
@@ -89,7 +80,7 @@ int fcm_inputs_read(const char *path, fcm_inputs *in, char *err, size_t errlen)
     int header_seen = 0, repeats = 0;
     in->path = strdup(path);
     if (in->path == NULL) {
-        fcm_inputs_err(err, errlen, "%s: out of memory", path);
+        fcm_seterr(err, errlen, "%s: out of memory", path);
         goto done;
     }
     ssize_t got;
@@ -98,7 +89,7 @@ int fcm_inputs_read(const char *path, fcm_inputs *in, char *err, size_t errlen)
         lineno++;
         while (got > 0 && (buf[got - 1] == '\n' || buf[got - 1] == '\r')) buf[--got] = '\0';
         if ((size_t)got != strlen(buf)) {
-            fcm_inputs_err(err, errlen, "%s:%zu: a NUL byte in the line (not a text CSV)", path,
+            fcm_seterr(err, errlen, "%s:%zu: a NUL byte in the line (not a text CSV)", path,
                            lineno);
             goto done;
         }
@@ -109,7 +100,7 @@ int fcm_inputs_read(const char *path, fcm_inputs *in, char *err, size_t errlen)
             fields = calloc(n, sizeof *fields);
             in->names = calloc(n, sizeof *in->names);
             if (fields == NULL || in->names == NULL) {
-                fcm_inputs_err(err, errlen, "%s: out of memory", path);
+                fcm_seterr(err, errlen, "%s: out of memory", path);
                 goto done;
             }
             (void)fcm_split(buf, fields, n);
@@ -123,7 +114,7 @@ int fcm_inputs_read(const char *path, fcm_inputs *in, char *err, size_t errlen)
                 }
                 if (k == 0) {
                     if (strcmp(name, "time") != 0) {
-                        fcm_inputs_err(err, errlen,
+                        fcm_seterr(err, errlen,
                                        "%s:%zu: column 1 is '%s', expected 'time' (the header "
                                        "is time,NAME,...)",
                                        path, lineno, name);
@@ -132,25 +123,25 @@ int fcm_inputs_read(const char *path, fcm_inputs *in, char *err, size_t errlen)
                     continue;
                 }
                 if (*name == '\0') {
-                    fcm_inputs_err(err, errlen, "%s:%zu: column %zu has an empty name", path,
+                    fcm_seterr(err, errlen, "%s:%zu: column %zu has an empty name", path,
                                    lineno, k + 1);
                     goto done;
                 }
                 for (size_t j = 0; j < in->n_cols; j++)
                     if (strcmp(in->names[j], name) == 0) {
-                        fcm_inputs_err(err, errlen, "%s:%zu: column %zu (%s): the name is also "
+                        fcm_seterr(err, errlen, "%s:%zu: column %zu (%s): the name is also "
                                        "column %zu", path, lineno, k + 1, name, j + 2);
                         goto done;
                     }
                 in->names[in->n_cols] = strdup(name);
                 if (in->names[in->n_cols] == NULL) {
-                    fcm_inputs_err(err, errlen, "%s: out of memory", path);
+                    fcm_seterr(err, errlen, "%s: out of memory", path);
                     goto done;
                 }
                 in->n_cols++;
             }
             if (in->n_cols == 0) {
-                fcm_inputs_err(err, errlen, "%s:%zu: no input columns after 'time'", path,
+                fcm_seterr(err, errlen, "%s:%zu: no input columns after 'time'", path,
                                lineno);
                 goto done;
             }
@@ -160,7 +151,7 @@ int fcm_inputs_read(const char *path, fcm_inputs *in, char *err, size_t errlen)
         }
         size_t n = fcm_split(buf, fields, n_fields);
         if (n != n_fields) {
-            fcm_inputs_err(err, errlen, "%s:%zu: %zu fields, the header has %zu", path, lineno, n,
+            fcm_seterr(err, errlen, "%s:%zu: %zu fields, the header has %zu", path, lineno, n,
                            n_fields);
             goto done;
         }
@@ -172,7 +163,7 @@ int fcm_inputs_read(const char *path, fcm_inputs *in, char *err, size_t errlen)
             if (v != NULL) in->values = v;
             size_t *l = v ? realloc(in->line, c * sizeof *l) : NULL;
             if (l == NULL) {
-                fcm_inputs_err(err, errlen, "%s: out of memory at line %zu", path, lineno);
+                fcm_seterr(err, errlen, "%s: out of memory at line %zu", path, lineno);
                 goto done;
             }
             in->line = l;
@@ -184,7 +175,7 @@ int fcm_inputs_read(const char *path, fcm_inputs *in, char *err, size_t errlen)
             int bad = fcm_field_number(fields[k], &v);
             const char *name = k == 0 ? "time" : in->names[k - 1];
             if (bad != 0) {
-                fcm_inputs_err(err, errlen, "%s:%zu: column %zu (%s): '%s' is not a %snumber",
+                fcm_seterr(err, errlen, "%s:%zu: column %zu (%s): '%s' is not a %snumber",
                                path, lineno, k + 1, name, fields[k], bad == -2 ? "finite " : "");
                 goto done;
             }
@@ -194,7 +185,7 @@ int fcm_inputs_read(const char *path, fcm_inputs *in, char *err, size_t errlen)
         if (r > 0) {
             double tp = in->time[r - 1], t = in->time[r];
             if (t < tp) {
-                fcm_inputs_err(err, errlen,
+                fcm_seterr(err, errlen,
                                "%s:%zu: column 1 (time): %.17g is before the previous row's "
                                "%.17g (times must increase; the same time twice makes a step)",
                                path, lineno, t, tp);
@@ -202,7 +193,7 @@ int fcm_inputs_read(const char *path, fcm_inputs *in, char *err, size_t errlen)
             }
             if (t == tp) {
                 if (++repeats > 1) {
-                    fcm_inputs_err(err, errlen,
+                    fcm_seterr(err, errlen,
                                    "%s:%zu: column 1 (time): %.17g appears a third time (a step "
                                    "is two rows at the same time)",
                                    path, lineno, t);
@@ -217,15 +208,15 @@ int fcm_inputs_read(const char *path, fcm_inputs *in, char *err, size_t errlen)
         errno = 0;
     }
     if (ferror(f)) {
-        fcm_inputs_err(err, errlen, "cannot read '%s': %s", path, strerror(errno));
+        fcm_seterr(err, errlen, "cannot read '%s': %s", path, strerror(errno));
         goto done;
     }
     if (!header_seen) {
-        fcm_inputs_err(err, errlen, "%s: empty (expected a header time,NAME,... and rows)", path);
+        fcm_seterr(err, errlen, "%s: empty (expected a header time,NAME,... and rows)", path);
         goto done;
     }
     if (in->n_rows == 0) {
-        fcm_inputs_err(err, errlen, "%s: no rows after the header", path);
+        fcm_seterr(err, errlen, "%s: no rows after the header", path);
         goto done;
     }
     rc = 0;
