@@ -8,9 +8,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#if defined(__GNUC__)
-__attribute__((format(printf, 3, 4)))
-#endif
 void fcm_inputs_free(fcm_inputs *in)
 {
     free(in->line);
