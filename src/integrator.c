@@ -17,15 +17,17 @@
 
 #include "fc_internal.h"
 
-#define FC_MAX_INTERNAL_STEPS 200000L
-/* Smallest internal step, s: far below the fastest physical time scale
- * (the actuators' 0.05 s time constants). Where the state heads out of the
- * model's validity (a capsize or pitch-pole) the forces grow stiff and CVODE
- * Adams, a non-stiff method, crept on in steps of ~2e-7 s up to the step limit
- * (6 s of computing for the 40 ms before a pitch-pole); at this floor it
- * gives up at once and the step ends in fmi2Discard. (1e-6 s was too high:
- * BDF then took another path on a calm straight run, with a drift of 1e-6 m.) */
-#define FC_MIN_INTERNAL_STEP 1e-7
+/* Internal steps allowed in one call to the adaptive solver: ten per
+ * largest step over the communication interval, at least this many. A smooth
+ * run needs one per largest step or a few (about 33 per second in the
+ * paper's wave against 20 at the default solver.maxStep 0.05 s). Where the
+ * state heads out of the model's validity (a capsize or pitch-pole) the
+ * forces grow stiff and CVODE Adams, a non-stiff method, creeps on in steps
+ * of ~2e-7 s: with a fixed limit of 200000 steps that took 6 s of computing
+ * before the step ended in fmi2Discard, now about a tenth of a second.
+ * (A floor on the step size, CVodeSetMinStep, would stop it too, but it
+ * changes the solvers' path on ordinary runs.) */
+#define FC_MIN_INTERNAL_STEPS 5000L
 
 struct fc_Integrator {
     fc_IntegratorDef def;
@@ -137,8 +139,6 @@ fc_Integrator *fc_IntegratorCreate(const fc_IntegratorDef *def, char *err, size_
         CHECK_SUN(ERKStepSetUserData(in->mem, in), "ERKStepSetUserData");
         CHECK_SUN(ERKStepSVtolerances(in->mem, def->rtol, in->atol), "ERKStepSVtolerances");
         CHECK_SUN(ERKStepSetMaxStep(in->mem, def->maxStep), "ERKStepSetMaxStep");
-        CHECK_SUN(ERKStepSetMaxNumSteps(in->mem, FC_MAX_INTERNAL_STEPS), "ERKStepSetMaxNumSteps");
-        CHECK_SUN(ERKStepSetMinStep(in->mem, FC_MIN_INTERNAL_STEP), "ERKStepSetMinStep");
     } else {
         in->mem = CVodeCreate(def->kind == FC_SOLVER_CVODE_BDF ? CV_BDF : CV_ADAMS, in->ctx);
         CHECK_PTR(in->mem, "CVodeCreate");
@@ -147,8 +147,6 @@ fc_Integrator *fc_IntegratorCreate(const fc_IntegratorDef *def, char *err, size_
         CHECK_SUN(CVodeSetUserData(in->mem, in), "CVodeSetUserData");
         CHECK_SUN(CVodeSVtolerances(in->mem, def->rtol, in->atol), "CVodeSVtolerances");
         CHECK_SUN(CVodeSetMaxStep(in->mem, def->maxStep), "CVodeSetMaxStep");
-        CHECK_SUN(CVodeSetMaxNumSteps(in->mem, FC_MAX_INTERNAL_STEPS), "CVodeSetMaxNumSteps");
-        CHECK_SUN(CVodeSetMinStep(in->mem, FC_MIN_INTERNAL_STEP), "CVodeSetMinStep");
         if (def->kind == FC_SOLVER_CVODE_BDF) {
             /* Newton iteration with a dense difference-quotient Jacobian */
             in->A = SUNDenseMatrix(def->n, def->n, in->ctx);
@@ -243,11 +241,14 @@ static bool reinit(fc_Integrator *in, double t, const double *y)
  * and order across communication points (a stop time at every point
  * shortens the step that lands on it). That is valid because the inputs
  * are the same on both sides of tEnd unless a restart follows. */
-static int evolve(fc_Integrator *in, double tEnd, bool stopAtEnd, sunrealtype *tret)
+static int evolve(fc_Integrator *in, double t, double tEnd, bool stopAtEnd, sunrealtype *tret)
 {
     const bool erk = in->def.kind == FC_SOLVER_ARKODE_ERK;
-    int flag = 0;
-    if (stopAtEnd) flag = erk ? ERKStepSetStopTime(in->mem, tEnd) : CVodeSetStopTime(in->mem, tEnd);
+    const double tenPerMaxStep = 10.0 * (tEnd - t) / in->def.maxStep;
+    long maxSteps = FC_MIN_INTERNAL_STEPS;
+    if (tenPerMaxStep > (double)maxSteps) maxSteps = tenPerMaxStep < 1e15 ? (long)tenPerMaxStep : (long)1e15;
+    int flag = erk ? ERKStepSetMaxNumSteps(in->mem, maxSteps) : CVodeSetMaxNumSteps(in->mem, maxSteps);
+    if (flag >= 0 && stopAtEnd) flag = erk ? ERKStepSetStopTime(in->mem, tEnd) : CVodeSetStopTime(in->mem, tEnd);
     if (flag >= 0)
         flag = erk ? ERKStepEvolve(in->mem, tEnd, in->y, tret, ARK_NORMAL) : CVode(in->mem, tEnd, in->y, tret, CV_NORMAL);
     return flag;
@@ -259,13 +260,13 @@ static fc_Status advanceAdaptive(fc_Integrator *in, double t, double tEnd, doubl
     double *yv = N_VGetArrayPointer(in->y);
     if ((restart || !in->initialised) && !reinit(in, t, y)) return FC_DISCARD;
     sunrealtype tret = t;
-    int flag = evolve(in, tEnd, false, &tret);
+    int flag = evolve(in, t, tEnd, false, &tret);
     if (flag < 0 || !allFinite(yv, n)) {
         /* the solver may have failed beyond tEnd, where the model leaves its
          * validity (a capsize just after the point): again from t, stopping
          * at tEnd */
         if (!reinit(in, t, y)) return FC_DISCARD;
-        flag = evolve(in, tEnd, true, &tret);
+        flag = evolve(in, t, tEnd, true, &tret);
     }
     if (flag < 0 || !allFinite(yv, n)) {
         fc_Log(&in->def.logger, FC_LOG_WARNING, "solver failed between t = %.17g and %.17g (flag %d, reached %.17g)",
