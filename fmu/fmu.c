@@ -1208,13 +1208,15 @@ static bool validSnapshot(const Snapshot *s)
     case ST_INSTANTIATED:
         if (s->hasModel) return false;
         break;
-    case ST_INIT: break;
+    case ST_INIT:
+    case ST_ERROR: /* with or without a model: no call of the error state steps it */
+        break;
     case ST_STEP_COMPLETE:
     case ST_STEP_FAILED:
     case ST_TERMINATED:
         if (!s->hasModel) return false;
         break;
-    default: return false; /* ST_ERROR is never saved; no combinations of states */
+    default: return false; /* no combinations of states */
     }
     const fc_ModelDef *d = &s->def;
     const fc_ModelState *m = &s->model;

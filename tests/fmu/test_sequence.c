@@ -320,6 +320,21 @@ static void cell(ctx *x, int fn, int s)
         break;
     case F_GetFMUstate:
         st = f->GetFMUstate(in->c, &s1);
+        if (allowed && st == fmi2OK) {
+            /* a state taken in any state goes through its bytes and back:
+             * restored, the instance is where it was */
+            size_t size = 0;
+            fmi2Byte *bytes = NULL;
+            fmi2FMUstate s2 = NULL;
+            FT_CHECK(t, f->SerializedFMUstateSize(in->c, s1, &size) == fmi2OK && (bytes = malloc(size)) != NULL &&
+                            f->SerializeFMUstate(in->c, s1, bytes, size) == fmi2OK &&
+                            f->DeSerializeFMUstate(in->c, bytes, size, &s2) == fmi2OK &&
+                            f->SetFMUstate(in->c, s2) == fmi2OK,
+                     "%s: the state does not go through serialize, deserialize and set (log: %.300s)", what,
+                     in->log.text);
+            if (s2) f->FreeFMUstate(in->c, &s2);
+            free(bytes);
+        }
         break;
     case F_SetFMUstate:
         st = f->SetFMUstate(in->c, s0); /* back to the state after instantiation */
