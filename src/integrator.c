@@ -4,6 +4,8 @@
  * between calls and re-initialise only when told that the right-hand side or
  * the state changed from outside (re-initialising at every communication
  * step costs about 7x). */
+#include <limits.h>
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -17,17 +19,23 @@
 
 #include "fc_internal.h"
 
-/* Internal steps allowed in one call to the adaptive solver: ten per
- * largest step over the communication interval, at least this many. A smooth
- * run needs one per largest step or a few (about 33 per second in the
- * paper's wave against 20 at the default solver.maxStep 0.05 s). Where the
- * state heads out of the model's validity (a capsize or pitch-pole) the
- * forces grow stiff and CVODE Adams, a non-stiff method, creeps on in steps
- * of ~2e-7 s: with a fixed limit of 200000 steps that took 6 s of computing
- * before the step ended in fmi2Discard, now about a tenth of a second.
- * (A floor on the step size, CVodeSetMinStep, would stop it too, but it
- * changes the solvers' path on ordinary runs.) */
+/* Internal steps allowed in one call to the adaptive solver (one
+ * communication step of length h): the largest of
+ *   FC_MIN_INTERNAL_STEPS,
+ *   ten per largest step over h (10 h / solver.maxStep), and
+ *   one per FC_STEP_BUDGET_DT seconds of h, at most FC_MAX_INTERNAL_STEPS,
+ * so a long communication step keeps the old fixed limit of 200000 and a
+ * short one gets a budget in proportion. Where the state heads out of the
+ * model's validity (a capsize or pitch-pole) the forces grow stiff and CVODE
+ * Adams, a non-stiff method, creeps on in steps of ~2e-7 s: with the fixed
+ * limit that took 6 s of computing at the default 0.05 s communication step
+ * before fmi2Discard, now about a tenth of a second. An accurate run takes
+ * far fewer steps than this budget (about 33 per second in the paper's wave).
+ * (A floor on the step size, CVodeSetMinStep, would stop the creep too, but it changes
+ * the solvers' path on ordinary runs.) */
+#define FC_MAX_INTERNAL_STEPS 200000L
 #define FC_MIN_INTERNAL_STEPS 5000L
+#define FC_STEP_BUDGET_DT 1e-5
 
 struct fc_Integrator {
     fc_IntegratorDef def;
@@ -244,9 +252,10 @@ static bool reinit(fc_Integrator *in, double t, const double *y)
 static int evolve(fc_Integrator *in, double t, double tEnd, bool stopAtEnd, sunrealtype *tret)
 {
     const bool erk = in->def.kind == FC_SOLVER_ARKODE_ERK;
-    const double tenPerMaxStep = 10.0 * (tEnd - t) / in->def.maxStep;
-    long maxSteps = FC_MIN_INTERNAL_STEPS;
-    if (tenPerMaxStep > (double)maxSteps) maxSteps = tenPerMaxStep < 1e15 ? (long)tenPerMaxStep : (long)1e15;
+    const double h = tEnd - t;
+    double budget = fmin(h / FC_STEP_BUDGET_DT, (double)FC_MAX_INTERNAL_STEPS);
+    budget = fmax(budget, fmax(10.0 * h / in->def.maxStep, (double)FC_MIN_INTERNAL_STEPS));
+    const long maxSteps = budget < (double)LONG_MAX / 2 ? (long)budget : LONG_MAX / 2;
     int flag = erk ? ERKStepSetMaxNumSteps(in->mem, maxSteps) : CVodeSetMaxNumSteps(in->mem, maxSteps);
     if (flag >= 0 && stopAtEnd) flag = erk ? ERKStepSetStopTime(in->mem, tEnd) : CVodeSetStopTime(in->mem, tEnd);
     if (flag >= 0)

@@ -673,8 +673,11 @@ def simulate(logic, fmu=None, speed=5.0, stop_time=None, step=STEP, foils=None, 
                     slave.setString([r], [str(value)])
             except Exception as e:  # fmpy raises on a status above fmi2Warning
                 raise ManeuverError(f"setting {name}={value}: {e}") from None
-        slave.enterInitializationMode()
-        slave.exitInitializationMode()
+        try:
+            slave.enterInitializationMode()
+            slave.exitInitializationMode()
+        except Exception as e:  # the FMU did not accept the configuration
+            raise ManeuverError(f"initialisation: {e}") from None
         vr_cmd = vr("rudder.command")
         i_yaw = [v.name for v in outs].index("attitude.yaw")
 
@@ -699,7 +702,8 @@ def simulate(logic, fmu=None, speed=5.0, stop_time=None, step=STEP, foils=None, 
             cmd = logic.command_deg(k, t, row[i_yaw])
             if logic.done:
                 break
-            slave.setReal([vr_cmd], [cmd * DEG2RAD])
+            if cmd is not None:  # None: the rudder order is left as it is
+                slave.setReal([vr_cmd], [cmd * DEG2RAD])
             t_next = stop_time if k + 1 == nsteps else (k + 1) * step
             try:
                 slave.doStep(currentCommunicationPoint=t, communicationStepSize=t_next - t)
@@ -811,6 +815,13 @@ UNITS = {
     "period": "s", "first_overshoot": "deg", "second_overshoot": "deg", "execute_time": "s",
     "heading_change": "deg", "rudder_deg": "deg", "heading_deg": "deg",
 }
+
+
+def classify_failure(message):
+    """"refused" when the FMU (or the master) did not accept the
+    configuration, before the first step; "failed" when the simulation
+    stopped on the way (the message names fmi2DoStep)."""
+    return "failed" if "fmi2DoStep" in message else "refused"
 
 
 def is_number_cell(s):

@@ -165,12 +165,6 @@ def _last_error(stderr):
     return lines[-1] if lines else "no message"
 
 
-def classify_failure(message):
-    """REFUSED when the FMU (or the master) did not accept the configuration
-    (before the first step), FAILED when the simulation stopped on the way."""
-    return FAILED if "fmi2DoStep" in message else REFUSED
-
-
 class Runner:
     def __init__(self, master, fmu, outdir, jobs=2, timeout=900):
         self.master, self.fmu, self.jobs, self.timeout = master, fmu, jobs, timeout
@@ -203,7 +197,7 @@ class Runner:
             case.status, case.csv = OK, csv_path
         else:
             msg = _last_error(r.stderr)
-            case.status, case.reason = classify_failure(msg), msg
+            case.status, case.reason = mv.classify_failure(msg), msg
         return case
 
     def run(self, cases):

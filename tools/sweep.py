@@ -67,6 +67,8 @@ MANEUVERS = ("turning-circle", "zigzag", "straight")
 FOILS = {"none": 0, "L": 1, "V": 2}
 # the parameters of a case, in the table's column order
 PARAMS = ("maneuver", "foils", "speed", "rudder", "heading", "approach", "step", "stop_time")
+# FMU variables the runner sets from a key of its own (a `set` of them is refused)
+DRIVEN = {"foils": "foils", "initial.speed": "speed", "autopilot.speed": "speed"}
 NUMBERS = ("speed", "rudder", "heading", "approach", "step", "stop_time")
 DEFAULTS = dict(foils="none", speed=5.0, approach=mv.APPROACH, step=mv.STEP)
 RUDDER_DEFAULT = {"turning-circle": 35.0, "zigzag": 20.0}
@@ -154,6 +156,9 @@ def _param_table(where, table, variables, allow_lists):
                 raise SweepFileError(f"{where}.set: expected a table of FMU variables")
             for name, vv in v.items():
                 w = f'{where}.set."{name}"'
+                if name in DRIVEN:
+                    raise SweepFileError(f"{w}: set by the runner from the key '{DRIVEN[name]}'; "
+                                         f"give that key instead")
                 vals = _values(w, vv) if allow_lists else [vv]
                 sets[name] = [_check_set_value(w, name, x, variables) for x in vals]
             continue
@@ -227,6 +232,10 @@ def load_sweep(path, fmu=None):
         for combo in itertools.product(*lists):
             case = make_case({k: v for k, v in zip(keys, combo) if isinstance(k, str)},
                              [(k[1], v) for k, v in zip(keys, combo) if not isinstance(k, str)])
+            if case["maneuver"] != "straight" and any(n == "rudder.command" for n, _ in case["set"]):
+                raise SweepFileError(f'{where if "cases" in doc else path}: set."rudder.command": '
+                                     f"the {case['maneuver']} drives the rudder (only a straight "
+                                     f"run keeps a set rudder order)")
             ident = json.dumps([case[k] for k in PARAMS] + [list(x) for x in case["set"]])
             if ident in seen:  # e.g. a heading grid under a turning circle
                 continue
@@ -321,22 +330,15 @@ def local_fmu(ref):
     return path
 
 
-def classify(message):
-    """REFUSED when the FMU did not accept the configuration (before the
-    first step), FAILED when the simulation stopped on the way (the same rule
-    as tools/studies.py)."""
-    return FAILED if "fmi2DoStep" in message else REFUSED
-
-
 class StraightLogic:
-    """`foilcat straight`: no rudder order (rudder.command stays at its
-    default 0), never done before the stop time."""
+    """`foilcat straight`: no rudder order (rudder.command keeps its start
+    value, 0 or what `set` gave), never done before the stop time."""
 
     execute_time = 0.0
     done = False
 
     def command_deg(self, k, t, yaw):
-        return 0.0
+        return None
 
 
 def run_straight(fmu, speed, stop_time, step, foils, settings):
@@ -421,7 +423,7 @@ def _run_case(case, fmu_ref):
                              FOILS[case["foils"]], settings)
         row.update(case_metrics(case["maneuver"], m))
     except mv.ManeuverError as e:
-        row.update(status=classify(str(e)), error=str(e))
+        row.update(status=mv.classify_failure(str(e)), error=str(e))
     except Exception as e:  # anything else is a failed case too, not a failed sweep
         row.update(status=FAILED, error=f"{type(e).__name__}: {e}")
     row["wall_time"] = time.perf_counter() - t0

@@ -117,3 +117,22 @@ def test_master_and_fmpy_agree(importer, model_description, master_path, fmu_pat
     x_fmpy = out["position.x"][-1]
     assert math.isclose(x_master, x_fmpy, rel_tol=1e-9), \
         f"final x: master {x_master!r}, fmpy {x_fmpy!r}"
+
+
+@pytest.mark.parametrize("max_step", [0.05, 1.0])
+def test_one_long_step_at_tight_tolerance(importer, model_description, max_step):
+    """One 60 s communication step in the paper's wave at a relative
+    tolerance of 1e-10: the adaptive solver takes many more internal steps
+    than in an ordinary run and must not run out of its step budget (it
+    did, at solver.maxStep 1.0, when the budget fell with a larger maxStep)."""
+    md = model_description
+    names = ["waves.height", "waves.length", "solver.maxStep", "initial.speed", "autopilot.speed"]
+    with importer.instance("instantiated") as s:
+        s.setupExperiment(tolerance=1e-10, startTime=0.0)
+        s.setReal([vr_of(md, n) for n in names], [0.538, 13.45, max_step, 5.0, 5.0])
+        s.enterInitializationMode()
+        s.exitInitializationMode()
+        s.doStep(currentCommunicationPoint=0.0, communicationStepSize=60.0)  # raises on fmi2Discard
+        x, speed = s.getReal([vr_of(md, "position.x"), vr_of(md, "speed")])
+        assert 250.0 < x < 350.0 and abs(speed - 5.0) < 0.1, (x, speed)
+        s.terminate()

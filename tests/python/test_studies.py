@@ -155,10 +155,10 @@ def test_foils(study):
 
 
 def test_failure_kinds():
-    assert st.classify_failure("fmi2ExitInitializationMode returned fmi2Error at t=0: cannot "
+    assert st.mv.classify_failure("fmi2ExitInitializationMode returned fmi2Error at t=0: cannot "
                                "build the model: foils = 1: ... not modelled") == st.REFUSED
-    assert st.classify_failure("--set foo=1: unknown variable 'foo'") == st.REFUSED
-    assert st.classify_failure("fmi2DoStep returned fmi2Discard at t=41.2 (h=0.05)") == st.FAILED
+    assert st.mv.classify_failure("--set foo=1: unknown variable 'foo'") == st.REFUSED
+    assert st.mv.classify_failure("fmi2DoStep returned fmi2Discard at t=41.2 (h=0.05)") == st.FAILED
 
 
 @pytest.mark.parametrize("study", SAIL_STUDIES, indirect=True)

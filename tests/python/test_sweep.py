@@ -31,8 +31,8 @@ import sweep as sw  # noqa: E402
 
 # The same arithmetic on the same samples in C and in Python (crossings,
 # extrema, the circle fit, the means between interpolated window limits):
-# equal to the last bits or nearly (measured: <= 4e-15 relative over the 78
-# cases of the two examples).
+# equal to the last bits or nearly; compare() prints the largest relative
+# difference it met (ctest -V).
 EXACT_REL = 1e-12
 
 # bare hull and L-foils turning circles, zigzags 20/10 and 20/20, a straight
@@ -60,6 +60,11 @@ foils = "L"
 speed = 8.0407
 stop_time = 40.0
 set = { "foil.controller" = true, "tfoil.controller" = true }
+[[cases]]
+maneuver = "straight"
+speed = 5.0
+stop_time = 20.0
+set = { "rudder.command" = 0.02 }
 """
 
 
@@ -86,7 +91,7 @@ def cases_file(tmp_path_factory):
 def master_results(cases_file, master_path, fmu_path):
     """{case: the master's metrics} of the cases of CASES_TOML."""
     sweep = sw.load_sweep(cases_file, fmu_path)
-    assert len(sweep["cases"]) == 6
+    assert len(sweep["cases"]) == 7
     out = {}
     for c in sweep["cases"]:
         cmd = [master_path] + sw.master_args(c) + ["--fmu", fmu_path, "--json"]
@@ -101,7 +106,7 @@ def compare(table, master_results):
     finite values compared."""
     rows = sw.read_table(table)
     assert sorted(int(r["case"]) for r in rows) == sorted(master_results)
-    compared = 0
+    compared, worst = 0, 0.0
     for r in rows:
         assert r["status"] == "ok", r
         m = master_results[int(r["case"])]
@@ -116,11 +121,13 @@ def compare(table, master_results):
                 assert math.isnan(a) and math.isnan(b), where
                 continue
             assert abs(a - b) <= EXACT_REL * max(abs(a), 1.0), where
+            worst = max(worst, abs(a - b) / max(abs(a), 1.0))
             compared += 1
         if r["maneuver"] == "zigzag":  # the master's JSON has no reversal times
             assert len(r["reversal_times"].split()) >= 4, r
     # the turning circles have all their metrics, the zigzags their overshoots
-    assert compared >= 3 * 20 + 2 * 8 + 7
+    assert compared >= 3 * 20 + 2 * 8 + 2 * 7
+    print(f"{compared} metrics compared with the master's, largest relative difference {worst:.2g}")
     return rows
 
 
@@ -133,7 +140,7 @@ def test_local_cluster_matches_master(cases_file, master_results, fmu_path, tmp_
     assert row["foil.controller"] == "true" and row["speed"] == "8.0407"
     assert {r["heading"] for r in rows if r["maneuver"] == "turning-circle"} == {""}
     assert {r["rudder"] for r in rows if r["maneuver"] == "straight"} == {""}
-    assert "6 ok" in r.stderr and "6/6" in r.stderr  # summary and progress bar
+    assert "7 ok" in r.stderr and "7/7" in r.stderr  # summary and progress bar
 
 
 def _wait_for(path, proc, what, timeout=60):
@@ -201,8 +208,8 @@ def test_scheduler_by_hand_matches_master(cases_file, master_results, fmu_path, 
 def test_failing_cases_are_rows(fmu_path, tmp_path):
     """L-foils with the ride-height controller at 25 m/s pitch-pole
     (fmi2Discard during the run: "failed"); a set point outside the
-    variable's range is refused by fmi2SetReal ("refused"); the bare hull
-    case between them runs."""
+    variable's range is refused by fmi2SetReal ("refused"), a breaking wave
+    by fmi2ExitInitializationMode ("refused"); the bare hull case runs."""
     f = tmp_path / "failing.toml"
     f.write_text("""
 [grid]
@@ -216,11 +223,14 @@ set = { "foil.controller" = true }
 speed = 5.0
 [[cases]]
 set = { "autopilot.rideHeight" = 10.0 }
+[[cases]]
+speed = 5.0
+set = { "waves.height" = 5.0 }
 """)
     out = tmp_path / "failing.csv"
     r = run([f, "--fmu", fmu_path, "--workers", 2, "--out", out])
     rows = {int(x["case"]): x for x in sw.read_table(out)}
-    assert [rows[i]["status"] for i in range(3)] == ["failed", "ok", "refused"], rows
+    assert [rows[i]["status"] for i in range(4)] == ["failed", "ok", "refused", "refused"], rows
     # fmpy's exception, then the FMU's own messages (captured from the case's log)
     assert "fmi2DoStep" in rows[0]["error"] and "discard" in rows[0]["error"]
     assert "FMU: [WARNING]" in rows[0]["error"] and "pitch-poled" in rows[0]["error"]
@@ -230,7 +240,9 @@ set = { "autopilot.rideHeight" = 10.0 }
     assert rows[1]["error"] == "" and math.isfinite(num(rows[1]["advance"]))
     assert rows[1]["fmu_warnings"] == "0"
     assert rows[0]["advance"] == "nan" or rows[0]["advance"] == ""
-    assert "1 failed, 1 ok, 1 refused" in r.stderr
+    # a configuration the FMU cannot build (a breaking wave): refused at initialisation
+    assert "initialisation" in rows[3]["error"] and "fmi2ExitInitializationMode" in rows[3]["error"]
+    assert "1 failed, 1 ok, 2 refused" in r.stderr
 
 
 BAD = [
@@ -251,6 +263,12 @@ BAD = [
     ('[grid]\nspeed = 5\n[[cases]]\nmaneuver = "zigzag"\n[[cases]]\nrudder = 3\n',
      "cases[1]: no maneuver"),
     ('[[cases]]\nmaneuver = "zigzag"\nfoil = "L"\n', "cases[0]: unknown key 'foil'"),
+    ('[grid]\nmaneuver = "zigzag"\n[grid.set]\n"initial.speed" = 5.0\n',
+     'grid.set."initial.speed": set by the runner from the key \'speed\''),
+    ('[grid]\nmaneuver = "zigzag"\n[grid.set]\n"foils" = 1\n',
+     'grid.set."foils": set by the runner from the key \'foils\''),
+    ('[grid]\nmaneuver = "turning-circle"\n[grid.set]\n"rudder.command" = 0.1\n',
+     'set."rudder.command": the turning-circle drives the rudder'),
     ('[grid\nmaneuver = "zigzag"\n', "not valid TOML"),
     ('fmu = "nowhere.fmu"\n[grid]\nmaneuver = "zigzag"\n', "fmu: FMU not found"),
 ]
