@@ -1220,8 +1220,7 @@ static bool validSnapshot(const Snapshot *s)
     }
     const fc_ModelDef *d = &s->def;
     const fc_ModelState *m = &s->model;
-    if (!validValues(d, &s->in) || !(isfinite(d->tolerance) && d->tolerance > 0.0 && d->tolerance < 1.0) ||
-        d->excluded != 0)
+    if (!validValues(d, &s->in) || !(isfinite(d->tolerance) && d->tolerance > 0.0 && d->tolerance < 1.0))
         return false;
     if (!isfinite(s->startTime) || !isfinite(s->time) || !isfinite(s->lastSuccessfulTime) || s->time < s->startTime ||
         (s->stopTimeDefined && !(isfinite(s->stopTime) && s->stopTime >= s->startTime)))

@@ -431,7 +431,26 @@ fc_Status fc_ConfigLoadMemory(const char *path, const char *text, size_t size, f
             snprintf(msg, sizeof msg, "%s", e->message);
             size_t l = strlen(msg);
             while (l > 0 && (msg[l - 1] == '\n' || msg[l - 1] == ' ')) msg[--l] = '\0';
-            fc_SetError(err, errSize, "%s:%d: cannot read the configuration: %s", path, e->line, msg);
+            for (char *p = msg; *p; p++) /* one line: libxml2 puts the offending bytes on a second */
+                if (*p == '\n') *p = ' ';
+            /* the declared encoding is ignored (see above): say so when the file names another */
+            char declared[32] = "";
+            const size_t head = size < 200 ? size : 200; /* the XML declaration; text is not terminated */
+            for (size_t i = 0; i + 10 < head; i++) {
+                if (memcmp(text + i, "encoding=", 9) != 0 || (text[i + 9] != '"' && text[i + 9] != '\'')) continue;
+                size_t k = 0;
+                for (size_t j = i + 10; j < head && text[j] != text[i + 9] && k + 1 < sizeof declared; j++)
+                    declared[k++] = text[j];
+                declared[k] = '\0';
+                break;
+            }
+            if (declared[0] && xmlStrcasecmp((const xmlChar *)declared, (const xmlChar *)"UTF-8") != 0)
+                fc_SetError(err, errSize,
+                            "%s:%d: cannot read the configuration: %s (configurations are read as UTF-8; this "
+                            "file declares %s)",
+                            path, e->line, msg, declared);
+            else
+                fc_SetError(err, errSize, "%s:%d: cannot read the configuration: %s", path, e->line, msg);
         } else {
             fc_SetError(err, errSize, "%s: cannot read the configuration", path);
         }

@@ -837,6 +837,7 @@ static int fcm_run_run(fcm_context *ctx, fcm_report *rep, char *err, size_t errl
     FCM_ADD(rep, NULL, "heave_min", "m", z_min, 0);
     FCM_ADD(rep, NULL, "heave_max", "m", z_max, 0);
     FCM_ADD(rep, NULL, "rudder_max", "deg (max |rudder.angle|)", rudder_max / fcm_deg, 0);
+    FCM_ADD(rep, NULL, "rudder_final", "deg (rudder.angle)", rudder[n - 1] / fcm_deg, 0);
     FCM_ADD(rep, NULL, "wall_time", "s", s.wall_time, 0);
     FCM_ADD(rep, NULL, "real_time_factor", "", duration / s.wall_time, 0);
     free(psi_r);

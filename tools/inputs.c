@@ -110,6 +110,8 @@ int fcm_inputs_read(const char *path, fcm_inputs *in, char *err, size_t errlen)
                     name++;
                 }
                 if (k == 0) {
+                    /* a UTF-8 byte-order mark, as spreadsheet programs write it */
+                    if (strncmp(name, "\xef\xbb\xbf", 3) == 0) name += 3;
                     if (strcmp(name, "time") != 0) {
                         fcm_seterr(err, errlen,
                                        "%s:%zu: column 1 is '%s', expected 'time' (the header "

@@ -191,14 +191,19 @@ target_link_libraries(test_inputs PRIVATE fcm_inputs m)
 add_test(NAME fmu.test_inputs COMMAND test_inputs ${CMAKE_CURRENT_BINARY_DIR})
 set(FC_INPUTS ${CMAKE_CURRENT_SOURCE_DIR}/inputs)
 fc_cli_test(run_json_csv
-  --json-finite inputs,rows,time_final,x_final,y_final,heave_final,heading_final,heading_change,speed_final,speed_mean,distance,roll_max,pitch_max,heave_min,heave_max,rudder_max,wall_time,real_time_factor
+  --json-finite inputs,rows,time_final,x_final,y_final,heave_final,heading_final,heading_change,speed_final,speed_mean,distance,roll_max,pitch_max,heave_min,heave_max,rudder_max,rudder_final,wall_time,real_time_factor
   --json-range inputs:1:1 --json-range rows:3:3 --json-range time_final:7.5:7.5
   --json-range rudder_max:9.99:10.01 --json-range heading_change:1:90
   --csv ${CMAKE_CURRENT_BINARY_DIR}/run.csv:151
   -- ${FOILCAT} run --inputs ${FC_INPUTS}/rudder-hold.csv --json --out ${CMAKE_CURRENT_BINARY_DIR}/run.csv)
+# the last row held past it: the order ramps 10 -> 11.46 deg over 5-7.5 s and
+# stays there to 12 s (extrapolated it would reach 14.1 deg, dropped 0)
 fc_cli_test(run_stop_time
-  --json-range time_final:12:12 --json-range rudder_max:9.99:10.01
-  -- ${FOILCAT} run --inputs ${FC_INPUTS}/rudder-hold.csv --stop-time 12 --json)
+  --json-range time_final:12:12 --json-range rudder_max:11.45:11.47 --json-range rudder_final:11.45:11.47
+  -- ${FOILCAT} run --inputs ${FC_INPUTS}/rudder-ramp-end.csv --stop-time 12 --json)
+# a UTF-8 byte-order mark before the header, as spreadsheet programs write it
+fc_cli_test(run_utf8_bom --json-range rows:2:2 --json-range time_final:2:2
+  -- ${FOILCAT} run --inputs ${FC_INPUTS}/utf8-bom.csv --json)
 fc_cli_test(run_no_inputs --fail "run needs --inputs FILE\\.csv"
   -- ${FOILCAT} run)
 fc_cli_test(run_missing_file --fail "cannot open the inputs file '.*/no-such\\.csv': No such file"

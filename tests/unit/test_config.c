@@ -138,6 +138,36 @@ int main(void)
     expectError(&c, base, "<min unit=\"deg\">-35</min>|<max unit=\"deg\">35</max>",
                 "<min unit=\"deg\">0</min>|<max unit=\"deg\">0</max>", limits, 1, false);
 
+    /* a value longer than the reader's buffer: refused, not cut (9.81 followed
+     * by 5000 zeros would have been read as 9.81 with its tail cut off) */
+    {
+        char longValue[5100];
+        int k = snprintf(longValue, sizeof longValue, "<gravity unit=\"m/s2\">9.81");
+        memset(longValue + k, '0', 5000);
+        snprintf(longValue + k + 5000, sizeof longValue - (size_t)(k + 5000), "</gravity>");
+        char *text = replaced(base, "<gravity unit=\"m/s2\">9.81</gravity>", longValue);
+        CHECK_TRUE(&c, text != NULL, "gravity element found");
+        if (text) {
+            memset(&cfg, 0, sizeof cfg);
+            CHECK_TRUE(&c, fc_ConfigLoadMemory("long.xml", text, strlen(text), &cfg, err, sizeof err) == FC_ERROR,
+                       "a 5004-character value is refused");
+            CHECK_TRUE(&c, strstr(err, "long.xml:18:") != NULL && strstr(err, "<environment/gravity>") != NULL &&
+                               strstr(err, "value longer than") != NULL,
+                       "the message names the file, the element and the cause: %s", err);
+            free(text);
+        }
+    }
+
+    /* a file that declares another encoding is read as UTF-8; a byte that is
+     * not UTF-8 there is refused on one line that says so */
+    const char latin[] = "<?xml version=\"1.0\" encoding=\"ISO-8859-1\"?>\n<yacht>\xb0</yacht>\n";
+    memset(&cfg, 0, sizeof cfg);
+    CHECK_TRUE(&c, fc_ConfigLoadMemory("latin.xml", latin, sizeof latin - 1, &cfg, err, sizeof err) == FC_ERROR,
+               "a Latin-1 byte is refused");
+    CHECK_TRUE(&c, strstr(err, "latin.xml:2:") != NULL && strstr(err, "declares ISO-8859-1") != NULL &&
+                       strchr(err, '\n') == NULL,
+               "one line naming the file and the declared encoding: %s", err);
+
     /* a UTF-16 file (byte-order mark FF FE, then "<?"): refused with the
      * encoding named, before libxml2 would convert it */
     const char utf16[] = "\xff\xfe<\0?\0x\0m\0l\0";
