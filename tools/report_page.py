@@ -468,8 +468,8 @@ def section_maneuvers(res, placed, overlay=True):
                           "dU/U0", "roll deg", "t_10 s", "IMO advance/L", "IMO TD/L"], rows,
                          "turning circles: advance, tactical and steady diameter / L, speed "
                          "loss and mean roll in the steady turn, time to 10 deg")]
-        if overlay and draw_overlay(turns, res / OVERLAY):
-            pass
+        if overlay:
+            draw_overlay(turns, res / OVERLAY)
         if (res / OVERLAY).is_file():
             blocks.append(image(OVERLAY, "trajectories: the turning circles across speeds, "
                                          "from the execute, in boat lengths"))

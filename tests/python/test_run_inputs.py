@@ -48,7 +48,7 @@ def test_rudder_step_csv_reproduces_turning_circle(master_path, fmu_path, tmp_pa
     assert np.array_equal(s["time"], tc_series["time"])
     for name in ("position.x", "position.y", "attitude.yaw", "attitude.roll", "speed",
                  "rudder.angle"):
-        assert np.allclose(s[name], tc_series[name], rtol=1e-12, atol=1e-12), name
+        assert np.array_equal(s[name], tc_series[name]), name  # bit for bit
     rud = np.asarray(s["rudder.angle"])
     t = np.asarray(s["time"])
     assert np.all(rud[t < TE - 1e-9] == 0.0)  # zero before the step
@@ -62,8 +62,5 @@ def test_rudder_step_csv_reproduces_turning_circle(master_path, fmu_path, tmp_pa
     # turning-circle metrics measured from the run's CSV (Python) against the
     # master's turning-circle scenario (C)
     m = mv.turning_circle_metrics(s, TE, RUDDER)
-    for k in ("advance", "transfer", "tactical_diameter", "steady_diameter"):
-        assert math.isfinite(m[k]) and m[k] == pytest.approx(tc[k], rel=1e-9), k
-    # the two implementations bound the steady window's time average a little
-    # differently (2.5e-7 relative here)
-    assert m["speed_loss"] == pytest.approx(tc["speed_loss"], rel=1e-4)
+    for k in ("advance", "transfer", "tactical_diameter", "steady_diameter", "speed_loss", "roll_mean"):
+        assert math.isfinite(m[k]) and m[k] == pytest.approx(tc[k], rel=1e-12), k
