@@ -116,9 +116,11 @@ static double fcm_assigned_real(const fcm_context *ctx, const char *name)
     return (end == text || *end != '\0') ? NAN : v;
 }
 
-static int fcm_run_default(fcm_context *ctx, fcm_series *s, char *err, size_t errlen)
+/* Runs the scenario's set-up (with a controller at the communication points,
+ * or none) and writes --out. On failure s holds nothing. */
+static int fcm_run_default(fcm_context *ctx, fcm_controller *ctl, fcm_series *s, char *err, size_t errlen)
 {
-    fcm_run_config cfg = {0.0, ctx->stop, ctx->step, ctx->opt->log, ctx->assign, NULL};
+    fcm_run_config cfg = {0.0, ctx->stop, ctx->step, ctx->opt->log, ctx->assign, ctl};
     if (fcm_run(ctx->fmu, &cfg, s, err, errlen) != 0) return -1;
     if (ctx->opt->out != NULL && fcm_series_write_csv(s, ctx->opt->out, err, errlen) != 0) {
         fcm_series_free(s);
@@ -155,7 +157,7 @@ static int fcm_straight_prepare(fcm_context *ctx, char *err, size_t errlen)
 static int fcm_straight_run(fcm_context *ctx, fcm_report *rep, char *err, size_t errlen)
 {
     fcm_series s;
-    if (fcm_run_default(ctx, &s, err, errlen) != 0) return -1;
+    if (fcm_run_default(ctx, NULL, &s, err, errlen) != 0) return -1;
     const double *speed = fcm_column(&s, "speed", err, errlen);
     const double *x = speed ? fcm_column(&s, "position.x", err, errlen) : NULL;
     const double *y = x ? fcm_column(&s, "position.y", err, errlen) : NULL;
@@ -228,7 +230,7 @@ static int fcm_decay_run(fcm_context *ctx, fcm_report *rep, char *err, size_t er
     const fcm_dof *d = fcm_decay_dof(ctx->opt, err, errlen);
     if (d == NULL) return -1;
     fcm_series s;
-    if (fcm_run_default(ctx, &s, err, errlen) != 0) return -1;
+    if (fcm_run_default(ctx, NULL, &s, err, errlen) != 0) return -1;
     const double *y = fcm_column(&s, d->output, err, errlen);
     if (y == NULL) goto fail;
     fcm_decay_result r;
@@ -418,11 +420,8 @@ static int fcm_maneuver_run(fcm_context *ctx, fcm_report *rep, int zigzag, char 
     st.sense = 1;
     static const char *const inputs[] = {"rudder.command"};
     fcm_controller ctl = {inputs, 1, fcm_maneuver_at_point, &st};
-    fcm_run_config cfg = {0.0, ctx->stop, ctx->step, ctx->opt->log, ctx->assign, &ctl};
     fcm_series s;
-    if (fcm_run(ctx->fmu, &cfg, &s, err, errlen) != 0) return -1;
-    if (ctx->opt->out != NULL && fcm_series_write_csv(&s, ctx->opt->out, err, errlen) != 0)
-        goto fail;
+    if (fcm_run_default(ctx, &ctl, &s, err, errlen) != 0) return -1;
     const double *x = fcm_column(&s, "position.x", err, errlen);
     const double *y = x ? fcm_column(&s, "position.y", err, errlen) : NULL;
     const double *z = y ? fcm_column(&s, "position.z", err, errlen) : NULL;
@@ -609,7 +608,7 @@ static int fcm_waves_run(fcm_context *ctx, fcm_report *rep, char *err, size_t er
     double mu = fcm_assigned_real(ctx, "waves.direction");
 
     fcm_series s;
-    if (fcm_run_default(ctx, &s, err, errlen) != 0) return -1;
+    if (fcm_run_default(ctx, NULL, &s, err, errlen) != 0) return -1;
     double *dev = NULL;
     const double *yaw = fcm_column(&s, "attitude.yaw", err, errlen);
     const double *speed = yaw ? fcm_column(&s, "speed", err, errlen) : NULL;
@@ -789,11 +788,8 @@ static int fcm_run_run(fcm_context *ctx, fcm_report *rep, char *err, size_t errl
     free(v0);
     fcm_run_inputs_state st = {in, tol};
     fcm_controller ctl = {(const char *const *)in->names, in->n_cols, fcm_run_at_point, &st};
-    fcm_run_config cfg = {0.0, ctx->stop, ctx->step, ctx->opt->log, ctx->assign, &ctl};
     fcm_series s;
-    if (fcm_run(ctx->fmu, &cfg, &s, err, errlen) != 0) return -1;
-    if (ctx->opt->out != NULL && fcm_series_write_csv(&s, ctx->opt->out, err, errlen) != 0)
-        goto fail;
+    if (fcm_run_default(ctx, &ctl, &s, err, errlen) != 0) return -1;
     const double *x = fcm_column(&s, "position.x", err, errlen);
     const double *y = x ? fcm_column(&s, "position.y", err, errlen) : NULL;
     const double *z = y ? fcm_column(&s, "position.z", err, errlen) : NULL;
@@ -866,7 +862,7 @@ static int fcm_bench_run(fcm_context *ctx, fcm_report *rep, char *err, size_t er
     for (size_t i = 0; i < sizeof fcm_solver_names / sizeof fcm_solver_names[0]; i++) {
         const char *g = fcm_solver_names[i];
         if (fcm_set_number(ctx, "solver", (double)i, err, errlen) != 0) return -1;
-        if (fcm_run_default(ctx, &s, err, errlen) != 0) {
+        if (fcm_run_default(ctx, NULL, &s, err, errlen) != 0) {
             char inner[FCM_ERRLEN];
             snprintf(inner, sizeof inner, "%s", err);
             fcm_seterr(err, errlen, "solver %s: %s", g, inner);
