@@ -13,6 +13,16 @@ void ft_begin(ft_test *t, const char *name)
     t->current = "setup";
 }
 
+const char *ft_start(ft_test *t, const char *name, int argc, char **argv)
+{
+    if (argc != 2) {
+        fprintf(stderr, "usage: %s FMU\n", argc > 0 ? argv[0] : name);
+        exit(2);
+    }
+    ft_begin(t, name);
+    return argv[1];
+}
+
 void ft_case(ft_test *t, const char *name)
 {
     t->current = name;

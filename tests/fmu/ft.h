@@ -46,6 +46,9 @@ typedef struct {
 } ft_inst;
 
 void ft_begin(ft_test *t, const char *name);
+/* The start of an FMU test's main(): exactly one argument, the FMU's path
+ * (otherwise a usage line and exit(2)), then ft_begin. Returns the path. */
+const char *ft_start(ft_test *t, const char *name, int argc, char **argv);
 void ft_case(ft_test *t, const char *name);
 /* Count a check; print it when it fails. Returns cond. */
 int ft_check(ft_test *t, int cond, const char *file, int line, const char *fmt, ...)

@@ -647,13 +647,8 @@ static void case_others(ctx *x)
 
 int main(int argc, char **argv)
 {
-    if (argc != 2) {
-        fprintf(stderr, "usage: %s FMU\n", argv[0]);
-        return 2;
-    }
     ft_test t;
-    ft_begin(&t, "test_alloc_fail");
-    fcm_fmu *fmu = ft_open(argv[1]);
+    fcm_fmu *fmu = ft_open(ft_start(&t, "test_alloc_fail", argc, argv));
     /* is this program's allocator the one in use? (opening allocates) */
     if (A.seen == 0) {
         printf("test_alloc_fail: the allocator is replaced (sanitizer or valgrind): skipped\n");

@@ -235,12 +235,8 @@ static void check_real_fmu(ft_test *t, const char *path)
 
 int main(int argc, char **argv)
 {
-    if (argc != 2) {
-        fprintf(stderr, "usage: %s FMU\n", argv[0]);
-        return 2;
-    }
     ft_test t;
-    ft_begin(&t, "test_import");
+    const char *fmu_path = ft_start(&t, "test_import", argc, argv);
     char err[FCM_ERRLEN];
     char *dir = fcm_make_temp_dir("fcm-import-", err, sizeof err);
     if (dir == NULL) ft_fatal("%s", err);
@@ -321,6 +317,6 @@ int main(int argc, char **argv)
     if (fcm_remove_tree(dir, err, sizeof err) != 0) FT_CHECK(&t, 0, "%s", err);
     free(dir);
 
-    check_real_fmu(&t, argv[1]);
+    check_real_fmu(&t, fmu_path);
     return ft_end(&t);
 }

@@ -885,13 +885,8 @@ static void case_logging_flag(ctx *x)
 
 int main(int argc, char **argv)
 {
-    if (argc != 2) {
-        fprintf(stderr, "usage: %s FMU\n", argv[0]);
-        return 2;
-    }
     ft_test t;
-    ft_begin(&t, "test_misuse");
-    fcm_fmu *fmu = ft_open(argv[1]);
+    fcm_fmu *fmu = ft_open(ft_start(&t, "test_misuse", argc, argv));
     ctx x = {&t, fmu, &fmu->fmi, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
     x.x = ft_vr(fmu, "position.x", FCM_REAL);
     x.yaw = ft_vr(fmu, "attitude.yaw", FCM_REAL);

@@ -179,13 +179,8 @@ static void run_pair(ft_test *t, job *a, job *b, const double *ref_a, const doub
 
 int main(int argc, char **argv)
 {
-    if (argc != 2) {
-        fprintf(stderr, "usage: %s FMU\n", argv[0]);
-        return 2;
-    }
     ft_test t;
-    ft_begin(&t, "test_parallel");
-    fcm_fmu *fmu = ft_open(argv[1]);
+    fcm_fmu *fmu = ft_open(ft_start(&t, "test_parallel", argc, argv));
     size_t nvr = ft_real_outputs(fmu, NULL, 0);
     fmi2ValueReference *vr = malloc(nvr * sizeof *vr);
     if (vr == NULL) ft_fatal("out of memory");

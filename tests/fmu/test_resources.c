@@ -328,13 +328,8 @@ static void case_refused(ctx *x)
 
 int main(int argc, char **argv)
 {
-    if (argc != 2) {
-        fprintf(stderr, "usage: %s FMU\n", argv[0]);
-        return 2;
-    }
     ft_test t;
-    ft_begin(&t, "test_resources");
-    fcm_fmu *fmu = ft_open(argv[1]);
+    fcm_fmu *fmu = ft_open(ft_start(&t, "test_resources", argc, argv));
     ctx x;
     memset(&x, 0, sizeof x);
     x.t = &t;

@@ -263,13 +263,8 @@ int main(int argc, char **argv)
 {
     if (argc == 6 && strcmp(argv[1], "--continue") == 0)
         return helper(argv[2], atoi(argv[3]), argv[4], argv[5]);
-    if (argc != 2) {
-        fprintf(stderr, "usage: %s FMU\n", argv[0]);
-        return 2;
-    }
     ft_test t;
-    ft_begin(&t, "test_state");
-    fcm_fmu *fmu = ft_open(argv[1]);
+    fcm_fmu *fmu = ft_open(ft_start(&t, "test_state", argc, argv));
     FT_CHECK(&t, fmu->can_get_set_state, "canGetAndSetFMUstate is not true");
     FT_CHECK(&t, fmu->can_serialize, "canSerializeFMUstate is not true");
     char err[FCM_ERRLEN];
