@@ -17,6 +17,10 @@
     <airDensity unit="kg/m3">1.225</airDensity>      <!-- data.md Environment -->
     <gravity unit="m/s2">9.81</gravity>              <!-- data.md Environment -->
     <waterDepth unit="m">0</waterDepth>              <!-- 0: infinitely deep water (the paper's open sea) -->
+    <!-- ITTC 7.5-02-01-03 (2011), Fresh Water and Seawater Properties: sea
+         water of salinity 35 g/kg at 15 deg C (the ITTC's standard for
+         full-scale predictions); for the resistance's Reynolds number -->
+    <waterViscosity unit="m2/s">1.1892e-6</waterViscosity>
   </environment>
 
   <!-- The hull: two closed demihulls written by tools/hullgen.c, which chooses
@@ -189,13 +193,32 @@
     <modelDraft unit="m">0.15</modelDraft>     <!-- Delft 372 draft (data.md) -->
     <!-- Surge: the calm-water resistance R_T(Fn) of the Delft 372 model (both
          hulls, fresh water; van 't Veer 1998 tank data as tabulated by
-         NepTech, data.md) scaled to the yacht at equal Fn through
-         C_T = R_T / (1/2 rho S U^2) and S_w0 of the mesh; the table, not the
-         X_u u + 1/2 X_uu u^2 polynomial, which errs by -20 % .. +176 % over
-         the hump. Linear between points, C_T held beyond the ends. -->
+         NepTech, data.md) as C_T,m = R_T / (1/2 rho S U^2), taken to the
+         yacht at equal Fn by the ITTC-1978 method (src/resistance.c):
+         C_T,s = C_T,m - (1 + k) (C_F(Re_m) - C_F(Re_s)), ITTC-1957 line,
+         on S_w0 of the mesh; the table, not the X_u u + 1/2 X_uu u^2
+         polynomial, which errs by -20 % .. +176 % over the hump. Linear
+         between points, held beyond the ends. -->
     <resistance>
       <modelWettedSurface unit="m2">1.95</modelWettedSurface>
       <modelWaterDensity unit="kg/m3">1000</modelWaterDensity>
+      <!-- estimate: fresh water at 15 deg C, 1.1386e-6 m2/s (ITTC
+           7.5-02-01-03, 2011); the tank's temperature is not given with the
+           table -->
+      <modelViscosity unit="m2/s">1.1386e-6</modelViscosity>
+      <!-- estimate, 1 + k = 1.2 (docs/model.md, Resistance): the table
+           cannot give it (a Prohaska plot of its lowest points has its
+           intercept at 0.89: at Fn 0.18 C_T,m is 8 % below the ITTC-1957
+           line, a partly laminar boundary layer on the 3 m model); form
+           factors of slender round-bilge catamarans, interference included,
+           lie between about 1.1 and 1.5 (Insel and Molland 1992; Molland,
+           Wellicome and Couser 1994); 1.2 is a value in the lower half, as
+           for the Delft 372's slender demihulls (L/B 12.5) at its hull
+           spacing s/L 0.23 -->
+      <formFactor unit="1">1.2</formFactor>
+      <!-- tools/hullgen.c: the waterline runs from the transom (x = 0) to
+           the plumb stem (x = LOA), so L_WL = 13.45 m -->
+      <waterlineLength unit="m">13.45</waterlineLength>
       <point fn="0.18" unit="N">3.31</point>
       <point fn="0.24" unit="N">6.60</point>
       <point fn="0.30" unit="N">12.77</point>

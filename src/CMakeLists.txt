@@ -16,6 +16,7 @@ add_library(foilcat_model STATIC
   mass.c
   model.c
   propulsion.c
+  resistance.c
   rigidbody.c
   sail.c
   stl.c

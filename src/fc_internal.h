@@ -123,8 +123,20 @@ fc_Wrench fc_DampingWrench(const double b1[3], const double b2[3], double weight
 fc_Wrench fc_HullForces(const fc_Config *cfg, const double g[3], const double wettedRest[2],
                         const double wettedRatio[2], const fc_Kinematics *k);
 
-/* The resistance table's C_T at a Froude number (for tests and reports). */
+/* Calm-water resistance (resistance.c). The ITTC-1957 model-ship correlation
+ * line C_F = 0.075 / (log10 Re - 2)^2 [-] (held below Re = 1e5). */
+double fc_FrictionCoefficientITTC57(double re);
+
+/* The tank table's C_T,m of the Delft 372 model at a Froude number, linear
+ * between its points, held beyond its ends [-]. */
 double fc_HullResistanceCoefficient(const fc_HullForcesConfig *hf, double fn);
+
+/* The yacht's C_T at Fn = U / sqrt(g length) by the ITTC-1978 method:
+ * C_T,m(Fn) - (1 + k) (C_F(Re_m) - C_F(Re_s)), Re_m of the model in the tank's
+ * water (hf->modelViscosity), Re_s = U hf->waterlineLength / viscosity; held
+ * beyond the table's ends with C_T,m [-]. */
+double fc_ShipResistanceCoefficient(const fc_HullForcesConfig *hf, double gravity, double length,
+                                    double viscosity, double fn);
 
 /* ------------------------------------------------------------- wind, sail */
 

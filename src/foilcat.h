@@ -110,6 +110,7 @@ typedef struct {
     double airDensity;   /* rho_air [kg/m^3] */
     double gravity;      /* g [m/s^2] */
     double waterDepth;   /* d [m]; 0 for infinitely deep water */
+    double waterViscosity; /* kinematic viscosity nu of the water [m^2/s] */
 } fc_Environment;
 
 /* Linear hydrostatics about static equilibrium (model.md 3.2): generalised
@@ -137,8 +138,9 @@ typedef struct {
  * Prime-2 derivatives of the whole catamaran (Delft 372, data.md), scaled to
  * the yacht's slenderness (hullforces.c), made dimensional with the yacht's
  * L and T at the demihull's local speed and shared equally by the two
- * demihulls. Surge resistance from the Delft 372 tank table R_T(Fn), scaled
- * at equal Fn through C_T = R_T / (1/2 rho S U^2). */
+ * demihulls. Surge resistance from the Delft 372 tank table R_T(Fn): its
+ * C_T = R_T / (1/2 rho S U^2) taken to full scale at equal Fn by the
+ * ITTC-1978 friction correction (resistance.c). */
 #define FC_MAX_TABLE 32
 
 typedef struct {
@@ -154,6 +156,9 @@ typedef struct {
     double modelDraft;     /* its draft [m] */
     double modelWettedSurface; /* [m^2] */
     double modelWaterDensity;  /* [kg/m^3] */
+    double modelViscosity;     /* kinematic viscosity of the tank's water [m^2/s] */
+    double formFactor;         /* 1 + k of the ITTC-1978 friction correction [-] */
+    double waterlineLength;    /* the yacht's, for its Reynolds number [m] */
 } fc_HullForcesConfig;
 
 /* A lifting section (model.md 3.5, data.md "Lifting surfaces"). */

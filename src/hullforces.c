@@ -14,31 +14,15 @@
  * frame), with the local velocity (u_j, v_j) = (u, v) + (omega x r_j) and
  * U_j = |(u_j, v_j)|, the scaled Prime-2 derivatives of the whole catamaran
  * made dimensional at U_j and halved (q0 = 1/2 * 1/2 rho L T):
- *   X_j = -C_T(Fn_j) 1/2 rho S_j u_j |u_j| + q0 1/2 X_vv v_j^2          (H 19)
+ *   X_j = -C_T,s(Fn_j) 1/2 rho S_j u_j |u_j| + q0 1/2 X_vv v_j^2        (H 19)
  *   Y_j = q0 (Y_v U_j v_j + 1/6 Y_vvv v_j^3 / U_j) + q0 L Y_r U_j r     (H 20)
  *   N_j = q0 L (N_v U_j v_j + 1/6 N_vvv v_j^3 / U_j) + q0 L^2 N_r U_j r (H 21)
  * (Prime-2: v' = v / U, r' = r L / U, Y = 1/2 rho U^2 L T Y', N = 1/2 rho
  * U^2 L^2 T N'), the resistance from the tank table at Fn_j = |u_j| / sqrt(g L)
- * on the demihull's S_j = S_w0,j, each weighted by S_w,j / S_w0,j (H 22).
+ * taken to full scale at the demihull's own Reynolds number (resistance.c),
+ * on its S_j = S_w0,j, each weighted by S_w,j / S_w0,j (H 22).
  * The force acts at r_j; N_j adds to its moment about G. */
 #include "fc_internal.h"
-
-/* C_T at Fn: linear between the table's points, held beyond its ends */
-static double resistanceCoefficient(const fc_HullForcesConfig *hf, double fn)
-{
-    const int n = hf->nResistance;
-    if (fn <= hf->resistanceFn[0]) return hf->resistanceCT[0];
-    if (fn >= hf->resistanceFn[n - 1]) return hf->resistanceCT[n - 1];
-    int i = 1;
-    while (hf->resistanceFn[i] < fn) i++;
-    double s = (fn - hf->resistanceFn[i - 1]) / (hf->resistanceFn[i] - hf->resistanceFn[i - 1]);
-    return hf->resistanceCT[i - 1] + s * (hf->resistanceCT[i] - hf->resistanceCT[i - 1]);
-}
-
-double fc_HullResistanceCoefficient(const fc_HullForcesConfig *hf, double fn)
-{
-    return resistanceCoefficient(hf, fn);
-}
 
 fc_Wrench fc_HullForces(const fc_Config *cfg, const double g[3], const double wettedRest[2],
                         const double wettedRatio[2], const fc_Kinematics *k)
@@ -56,7 +40,8 @@ fc_Wrench fc_HullForces(const fc_Config *cfg, const double g[3], const double we
         fc_Cross(omega, rj, wr);
         double uj = nu[0] + wr[0], vj = nu[1] + wr[1], Uj = hypot(uj, vj);
         double fn = fabs(uj) / sqrt(cfg->env.gravity * L);
-        double X = -resistanceCoefficient(hf, fn) * 0.5 * rho * wettedRest[j] * uj * fabs(uj) +
+        double ct = fc_ShipResistanceCoefficient(hf, cfg->env.gravity, L, cfg->env.waterViscosity, fn);
+        double X = -ct * 0.5 * rho * wettedRest[j] * uj * fabs(uj) +
                    q0 * 0.5 * hf->Xvv * vj * vj; /* q0 carries the slenderness scale */
         double cubic = Uj > 1e-9 ? vj * vj * vj / Uj : 0.0;
         double Y = q0 * (hf->Yv * Uj * vj + hf->Yvvv * cubic / 6.0);

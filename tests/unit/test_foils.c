@@ -35,7 +35,7 @@ static fc_Wrench flow(const fc_Surface *s, double angle, double v)
     double eta[6] = {0, 0, -20, 0, 0, 0}, nu[6] = {10, v, 0, 0, 0, 0};
     fc_Kinematics k = {eta, nu, fc_RotationEB(0, 0, 0), 0};
     fc_Waves calm = {0};
-    fc_Environment env = {1025, 1.225, 9.81, 0};
+    fc_Environment env = {1025, 1.225, 9.81, 0, 1.1892e-6};
     return fc_SurfaceWrench(s, angle, &k, &calm, &env, NULL);
 }
 

@@ -74,7 +74,7 @@ int main(void)
     double eta[6] = {0, 0, -10, 0, 0, 0}, nu[6] = {5, 0, 0, 0, 0, 0};
     fc_Kinematics k = {eta, nu, fc_RotationEB(0, 0, 0), 0};
     fc_Waves calm = {0};
-    fc_Environment env = {1025, 1.225, 9.81, 0};
+    fc_Environment env = {1025, 1.225, 9.81, 0, 1.1892e-6};
     double wet;
     fc_Wrench w = fc_SurfaceWrench(&blade, 5 * DEG, &k, &calm, &env, &wet);
     double q = 0.5 * 1025 * 25 * 1.2 * 0.22;

@@ -72,6 +72,26 @@ int main(void)
     CHECK_NEAR(&c, fc_HullResistanceCoefficient(&cfg.hullForces, 0.325), 0.5 * (cta + ctb), 1e-12,
                "linear between points");
 
+    /* full scale by the ITTC-1978 method (resistance.c): the ITTC-1957 line
+     * 0.075 / (log10 Re - 2)^2 is 0.075 / 25 at Re 1e7; at Fn 0.5 by hand:
+     * U_m = 0.5 sqrt(9.81 x 3) = 2.71247 m/s, Re_m = U_m 3 / 1.1386e-6 =
+     * 7.14685e6, C_F,m = 3.18303e-3; U_s = 0.5 sqrt(9.81 x 13.45) = 5.74324
+     * m/s, Re_s = U_s 13.45 / 1.1892e-6 = 6.49575e7, C_F,s = 2.21981e-3;
+     * C_T,m = 52.79 / (1/2 1000 1.95 U_m^2) = 7.35897e-3, so
+     * C_T,s = 7.35897e-3 - 1.2 (3.18303e-3 - 2.21981e-3) = 6.20310e-3 */
+    CHECK_NEAR(&c, fc_FrictionCoefficientITTC57(1e7), 0.003, 1e-15, "ITTC-1957 line at Re 1e7");
+    const fc_HullForcesConfig *hf = &cfg.hullForces;
+    double ct50 = fc_ShipResistanceCoefficient(hf, 9.81, 13.45, 1.1892e-6, 0.50);
+    CHECK_NEAR(&c, ct50, 6.20310e-3, 2e-8, "ship C_T at Fn 0.5 (hand calculation)");
+    CHECK_NEAR(&c, fc_ShipResistanceCoefficient(hf, 9.81, 13.45, 1.1892e-6, 0.05),
+               fc_ShipResistanceCoefficient(hf, 9.81, 13.45, 1.1892e-6, 0.18), 0.0, "held below the table");
+    {
+        /* model and ship at the same Reynolds number: no correction */
+        double nuSame = hf->modelViscosity * sqrt(13.45) * hf->waterlineLength / (sqrt(hf->modelLength) * hf->modelLength);
+        CHECK_NEAR(&c, fc_ShipResistanceCoefficient(hf, 9.81, 13.45, nuSame, 0.42),
+                   fc_HullResistanceCoefficient(hf, 0.42), 1e-15, "equal Reynolds numbers: the model's C_T");
+    }
+
     /* holding 5 m/s: the thrust balances hull resistance and rudder drag */
     fc_Model *m = model(5.0, FC_PROPULSION_PRESCRIBED_SPEED);
     fc_ModelAdvance(m, 10.0);
