@@ -73,6 +73,13 @@
     <Iyy unit="kg.m2">0</Iyy>
     <Izz unit="kg.m2">0</Izz>
     <Ixz unit="kg.m2">0</Ixz>
+    <!-- estimate: where the crew sits with the FMU parameter crew.side = -1
+         (starboard) or 1 (port) instead of y above: on the demihull's
+         centreline, half the hull spacing (7.683575 / 2 m) out, as an AC45
+         crew works from the hulls (no trapezes); x and z as above. The
+         righting moment gained against the centreline: 525 kg x 9.81 m/s2 x
+         3.84 m = 19.8 kN m -->
+    <hikingY unit="m">3.8417875</hikingY>
   </crew>
 
   <!-- [ext] constant added mass, off as in the paper. Values from the

@@ -64,6 +64,7 @@ static const Leaf SCHEMA[] = {
     COMPONENT("hull", FC_COMPONENT_HULL),
     COMPONENT("wing", FC_COMPONENT_WING),
     COMPONENT("crew", FC_COMPONENT_CREW),
+    NUM("crew/hikingY", "m", 0.0, 100.0, crewHikingY),
     BOOL("addedMass/enabled", addedMassEnabled),
     NUM("addedMass/surge", "kg", 0.0, 1e7, addedMass[0]),
     NUM("addedMass/sway", "kg", 0.0, 1e7, addedMass[1]),

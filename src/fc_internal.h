@@ -162,6 +162,12 @@ fc_Wrench fc_SailWrench(const fc_SailConfig *s, const double ce[3], double wingA
  * limits [rad]. */
 double fc_WingCommand(const fc_WingControl *wc, const fc_ApparentWind *aw, double u, double uTarget, double phi);
 
+/* The feathered wing (wing.feather): the wing angle that puts the chord
+ * along the apparent wind at the centre of effort, zero angle of attack, of
+ * the two such angles the one nearest `current` [rad], before the actuator
+ * limits. */
+double fc_WingFeatherCommand(const fc_ApparentWind *aw, double current);
+
 /* Prescribed surge speed (model.md 3.7): the thrust along x_B [N] that holds
  * u at uTarget, relaxing to it with timeConstant [s]; xOthers is the surge
  * force of every other wrench. */

@@ -221,6 +221,7 @@ typedef struct {
     double draft;      /* T [m], also the foiling boundary */
     double wettedSurfaceRest; /* S_w0 [m^2]: from the mesh; set by hand only without one */
     fc_MassComponent component[FC_COMPONENT_COUNT];
+    double crewHikingY; /* |y| of the crew's CoG when on a hull (crew.side = -1 or 1) [m] */
     bool addedMassEnabled;  /* [ext] */
     double addedMass[6];    /* diagonal: kg, kg, kg, kg m^2, kg m^2, kg m^2 */
     fc_LinearHydrostatics linear;
@@ -250,11 +251,15 @@ fc_Status fc_ConfigValidate(const fc_Config *cfg, char *err, size_t errSize);
 typedef struct {
     double mass;        /* [kg] */
     double cg[3];       /* composite G in the yacht frame [m] */
-    double inertia[4];  /* Ixx, Iyy, Izz, Ixz about G [kg m^2] */
+    double inertia[6];  /* Ixx, Iyy, Izz, Ixz, Ixy, Iyz about G [kg m^2]; the products
+                           (integrals of x z, x y, y z dm) enter I_G with a minus sign;
+                           Ixy and Iyz are not zero once a component sits off the
+                           centreplane (the crew on one hull) */
 } fc_MassProperties;
 
 /* Composite mass, G and inertia about G of n components (parallel-axis
- * theorem, model.md 2). */
+ * theorem, model.md 2); each component's own products Ixy and Iyz are taken
+ * as zero (each is symmetric about its own x-z plane). */
 fc_MassProperties fc_MassCompose(const fc_MassComponent *components, int n);
 
 /* ------------------------------------------------------------ model */
@@ -289,6 +294,10 @@ typedef struct {
     bool foilController;    /* (H 31) */
     bool tfoilController;   /* (H 32) */
     bool wingController;
+    bool wingFeather;       /* with the wing controller off: the wing turned to zero angle of
+                               attack in the apparent wind (through its actuator) */
+    int crewSide;           /* -1 the crew on the starboard hull, 0 on the centreline, 1 on the
+                               port hull (at fc_Config.crewHikingY) */
     int propulsionMode;     /* fc_PropulsionMode */
     double initialSpeed;    /* u at t0 [m/s] */
     double initialHeading;  /* psi at t0 [rad] */

@@ -31,6 +31,9 @@ struct fc_Model {
     fc_ControllerSwitches sw;
     fc_MassProperties mp;
     fc_RigidBody rb;
+    double hullOffset[3]; /* from G to the G the hull mesh was built about, in B [m]: not zero
+                             when crew.side moves the crew (and G) off the centreline */
+    bool hullOffsetOn;
     double zEq;   /* elevation of G at equilibrium [m] */
     double b1[3]; /* linear damping heave, roll, pitch */
     double t;
@@ -101,6 +104,31 @@ static int stateFailure(const double *y)
     return FAIL_NONE;
 }
 
+/* The hull's pressure wrenches about G: the mesh is in the frame of the G it
+ * was built about (the crew on the centreline); with the crew moved, that
+ * point is hullOffset away from G, so the mesh is placed there and the
+ * moments are carried over to G (M_G = M_0 + d x F). */
+static void hullPressure(const fc_Model *m, const fc_Kinematics *k, const fc_Waves *waves, double t, bool wantFK,
+                         fc_HydroResult *hr)
+{
+    fc_Pose pose = {{k->eta[0], k->eta[1], k->eta[2]}, k->R};
+    if (m->hullOffsetOn) {
+        double p[3];
+        fc_MatVec(&k->R, m->hullOffset, p);
+        for (int i = 0; i < 3; i++) pose.X[i] += p[i];
+    }
+    fc_HydrostaticsNonlinear(m->hull, &pose, waves, m->cfg.env.waterDensity, m->cfg.env.gravity, t, wantFK, m->ws,
+                             hr);
+    if (m->hullOffsetOn) {
+        fc_Wrench *w[2] = {&hr->hydrostatic, &hr->froudeKrylov};
+        for (int j = 0; j < 2; j++) {
+            double dM[3];
+            fc_Cross(m->hullOffset, w[j]->f, dM);
+            for (int i = 0; i < 3; i++) w[j]->f[3 + i] += dM[i];
+        }
+    }
+}
+
 static int evaluate(const fc_Model *m, double t, const double *y, double *ydot, Evaluation *ev)
 {
     const double *eta = y, *nu = y + 6, *act = y + 12;
@@ -118,10 +146,8 @@ static int evaluate(const fc_Model *m, double t, const double *y, double *ydot, 
     double hrShell[2] = {0.0, 0.0};
     if (m->hull && (nonlinear || m->waves.active)) {
         /* the wetted surface under the instantaneous (wave) surface */
-        fc_Pose pose = {{eta[0], eta[1], eta[2]}, k.R};
         fc_HydroResult hr;
-        fc_HydrostaticsNonlinear(m->hull, &pose, &m->waves, m->cfg.env.waterDensity, m->cfg.env.gravity, t, true,
-                                 m->ws, &hr);
+        hullPressure(m, &k, &m->waves, t, true, &hr);
         if (nonlinear) {
             w[FC_WRENCH_HYDROSTATIC] = hr.hydrostatic;
             ev->wettedSurface = hr.wetted;
@@ -195,9 +221,10 @@ static int evaluate(const fc_Model *m, double t, const double *y, double *ydot, 
         fc_RigidBodyAcceleration(&m->rb, nu, total, ydot + 6);
         double command[FC_ACT_COUNT];
         fc_ActuatorCommands(&m->cfg, &m->sw, &m->in, eta, nu, &k.R, y[FC_STATE_RIDEHEIGHT], command);
-        if (m->def.wingController) {
+        if (m->def.wingController || m->def.wingFeather) {
             const fc_Actuator *wa = &m->cfg.actuator[FC_ACT_WING];
-            double c = fc_WingCommand(&m->cfg.wingControl, &aw, nu[0], m->in.speedTarget, eta[3]);
+            double c = m->def.wingController ? fc_WingCommand(&m->cfg.wingControl, &aw, nu[0], m->in.speedTarget, eta[3])
+                                             : fc_WingFeatherCommand(&aw, act[FC_ACT_WING]);
             command[FC_ACT_WING] = c < wa->min ? wa->min : (c > wa->max ? wa->max : c);
         }
         for (int i = 0; i < FC_ACT_COUNT; i++)
@@ -295,11 +322,63 @@ static bool checkDef(const fc_ModelDef *d, char *err, size_t errSize)
                     d->tolerance);
         return false;
     }
+    if (d->crewSide < -1 || d->crewSide > 1) {
+        fc_SetError(err, errSize, "crew.side = %d is not one of -1 starboard hull, 0 centreline, 1 port hull",
+                    d->crewSide);
+        return false;
+    }
+    if (d->crewSide != 0 && d->hydrostatics != FC_HYDROSTATICS_NONLINEAR) {
+        fc_SetError(err, errSize,
+                    "crew.side = %d needs the nonlinear hydrostatics (hydrostatics = 1): the linear stiffness is "
+                    "about the equilibrium with the crew on the centreline",
+                    d->crewSide);
+        return false;
+    }
     if (fabs(d->initialRoll) >= FC_ROLL_LIMIT || fabs(d->initialPitch) >= FC_PITCH_LIMIT) {
         fc_SetError(err, errSize, "initial roll or pitch beyond the model's attitude limits");
         return false;
     }
     return true;
+}
+
+/* Static equilibrium of G's elevation, roll and pitch in calm water with G
+ * away from the point the hull's equilibrium was solved for (the crew on a
+ * hull): gravity at G, the mesh's pressure placed by hullOffset. From the
+ * hull's equilibrium, quasi-Newton steps dq = C^-1 Q with the hull's linear
+ * stiffness C and the generalised forces Q conjugate to (z, phi, theta)
+ * (the body moments are T^T Q, T the Euler-rate matrix), to 1e-12 of the
+ * weight and of the weight times L. */
+static bool offsetEquilibrium(fc_Model *m, double *z, double *phi, double *theta)
+{
+    const fc_LinearHydrostatics *C = &m->hull->linear;
+    const double W = m->mp.mass * m->cfg.env.gravity, WL = W * m->cfg.length;
+    const fc_Waves calm = {0};
+    double q[3] = {m->hull->zEq, m->hull->rollEq, m->hull->pitchEq};
+    fc_Mat3 R = fc_RotationEB(q[1], q[2], 0.0);
+    double p[3];
+    fc_MatVec(&R, m->hullOffset, p);
+    q[0] -= p[2]; /* G below the hull's point by the offset */
+    const double det = C->heave * C->pitch - C->heavePitch * C->heavePitch;
+    for (int it = 0; it < 200; it++) {
+        double eta[6] = {0.0, 0.0, q[0], q[1], q[2], 0.0}, nu[6] = {0};
+        fc_Kinematics k = {eta, nu, fc_RotationEB(q[1], q[2], 0.0), 0.0};
+        fc_HydroResult hr;
+        hullPressure(m, &k, &calm, 0.0, false, &hr);
+        double fE[3];
+        fc_MatVec(&k.R, hr.hydrostatic.f, fE);
+        double Q[3] = {fE[2] - W, hr.hydrostatic.f[3], 0.0};
+        Q[2] = (hr.hydrostatic.f[4] - sin(q[1]) * tan(q[2]) * Q[1]) / cos(q[1]);
+        if (fabs(Q[0]) < 1e-12 * W && fabs(Q[1]) < 1e-12 * WL && fabs(Q[2]) < 1e-12 * WL) {
+            *z = q[0], *phi = q[1], *theta = q[2];
+            return true;
+        }
+        if (!(det > 0.0) || !(C->roll > 0.0)) return false;
+        q[0] += (C->pitch * Q[0] - C->heavePitch * Q[2]) / det;
+        q[1] += Q[1] / C->roll;
+        q[2] += (C->heave * Q[2] - C->heavePitch * Q[0]) / det;
+        if (!(fabs(q[1]) < 1.0 && fabs(q[2]) < 1.0)) return false;
+    }
+    return false;
 }
 
 fc_Model *fc_ModelCreate(const fc_Config *cfg, const fc_Hull *hull, const fc_ModelDef *def, const fc_Inputs *in,
@@ -361,7 +440,15 @@ fc_Model *fc_ModelCreate(const fc_Config *cfg, const fc_Hull *hull, const fc_Mod
     m->sw.rudderAutopilot = def->rudderAutopilot;
     m->sw.foilController = def->foilController;
     m->sw.tfoilController = def->tfoilController;
-    m->mp = fc_MassCompose(cfg->component, FC_COMPONENT_COUNT);
+    /* crew.side: the crew's CoG on a hull, its point mass composed there
+     * (model.md, Rigid body) */
+    if (def->crewSide != 0) m->cfg.component[FC_COMPONENT_CREW].cg[1] = def->crewSide * cfg->crewHikingY;
+    m->mp = fc_MassCompose(m->cfg.component, FC_COMPONENT_COUNT);
+    if (hull)
+        for (int i = 0; i < 3; i++) {
+            m->hullOffset[i] = hull->g[i] - m->mp.cg[i];
+            if (m->hullOffset[i] != 0.0) m->hullOffsetOn = true;
+        }
     double none[6] = {0};
     if (!fc_RigidBodyInit(&m->rb, &m->mp, cfg->addedMassEnabled ? cfg->addedMass : none)) {
         fc_SetError(err, errSize, "%s: the mass matrix is not positive definite", cfg->source);
@@ -383,7 +470,13 @@ fc_Model *fc_ModelCreate(const fc_Config *cfg, const fc_Hull *hull, const fc_Mod
     /* G's elevation at static equilibrium: from the mesh, or (no mesh) its
      * height above the configured waterline */
     m->zEq = hull ? hull->zEq : m->mp.cg[2];
-    double rollEq = hull ? hull->rollEq : 0.0;
+    double rollEq = hull ? hull->rollEq : 0.0, pitchEq = m->cfg.linear.equilibriumPitch;
+    if (m->hullOffsetOn && !offsetEquilibrium(m, &m->zEq, &rollEq, &pitchEq)) {
+        fc_SetError(err, errSize, "%s: no static equilibrium found with the crew on the %s hull", cfg->source,
+                    def->crewSide < 0 ? "starboard" : "port");
+        fc_ModelDestroy(m);
+        return NULL;
+    }
     /* (H 18) defaults: B1 = 2 zeta sqrt(C_ii M_ii) */
     const double C[3] = {m->cfg.linear.heave, m->cfg.linear.roll, m->cfg.linear.pitch};
     const double M[3] = {m->rb.translational[2], m->rb.rotational.m[0][0], m->rb.rotational.m[1][1]};
@@ -393,7 +486,7 @@ fc_Model *fc_ModelCreate(const fc_Config *cfg, const fc_Hull *hull, const fc_Mod
     double *y = m->y;
     y[2] = m->zEq + def->initialHeave;
     y[3] = rollEq + def->initialRoll;
-    y[4] = m->cfg.linear.equilibriumPitch + def->initialPitch;
+    y[4] = pitchEq + def->initialPitch;
     y[5] = def->initialHeading;
     y[6] = def->initialSpeed;
     /* the ride-height set point starts where G is, and ramps to the input;
@@ -402,11 +495,12 @@ fc_Model *fc_ModelCreate(const fc_Config *cfg, const fc_Hull *hull, const fc_Mod
     fc_Mat3 R = fc_RotationEB(y[3], y[4], y[5]);
     double command[FC_ACT_COUNT];
     fc_ActuatorCommands(&m->cfg, &m->sw, &m->in, y, y + 6, &R, y[FC_STATE_RIDEHEIGHT], command);
-    if (def->wingController) { /* the wing starts trimmed to the apparent wind at t0 */
+    if (def->wingController || def->wingFeather) { /* the wing starts trimmed (or feathered) to the apparent wind at t0 */
         fc_Kinematics k0 = {y, y + 6, R, t0};
         fc_ApparentWind aw = fc_ApparentWindAt(m->ce, &k0, m->in.windSpeed, m->in.windDirection);
         const fc_Actuator *wa = &m->cfg.actuator[FC_ACT_WING];
-        double c = fc_WingCommand(&m->cfg.wingControl, &aw, y[6], m->in.speedTarget, y[3]);
+        double c = def->wingController ? fc_WingCommand(&m->cfg.wingControl, &aw, y[6], m->in.speedTarget, y[3])
+                                       : fc_WingFeatherCommand(&aw, command[FC_ACT_WING]);
         command[FC_ACT_WING] = c < wa->min ? wa->min : (c > wa->max ? wa->max : c);
     }
     for (int i = 0; i < FC_ACT_COUNT; i++) y[12 + i] = command[i];

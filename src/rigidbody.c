@@ -26,19 +26,25 @@ static bool invert3(const fc_Mat3 *A, fc_Mat3 *inv)
 bool fc_RigidBodyInit(fc_RigidBody *rb, const fc_MassProperties *mp, const double added[6])
 {
     double Ix = mp->inertia[0], Iy = mp->inertia[1], Iz = mp->inertia[2], Ixz = mp->inertia[3];
-    /* I_G = [[Ix, 0, -Ixz], [0, Iy, 0], [-Ixz, 0, Iz]] (H 4-6) */
-    fc_Mat3 I = {{{Ix, 0.0, -Ixz}, {0.0, Iy, 0.0}, {-Ixz, 0.0, Iz}}};
+    double Ixy = mp->inertia[4], Iyz = mp->inertia[5];
+    /* I_G = [[Ix, -Ixy, -Ixz], [-Ixy, Iy, -Iyz], [-Ixz, -Iyz, Iz]]: (H 4-6) for a
+     * yacht symmetric about its centreplane (Ixy = Iyz = 0), the full tensor
+     * when the crew sits on one hull */
+    fc_Mat3 I = {{{Ix, -Ixy, -Ixz}, {-Ixy, Iy, -Iyz}, {-Ixz, -Iyz, Iz}}};
     rb->mass = mp->mass;
     rb->inertia = I;
     for (int i = 0; i < 6; i++) rb->added[i] = added ? added[i] : 0.0;
     for (int i = 0; i < 3; i++) rb->translational[i] = mp->mass + rb->added[i];
     rb->rotational = I;
     for (int i = 0; i < 3; i++) rb->rotational.m[i][i] += rb->added[3 + i];
-    /* positive definite: leading minors > 0 */
+    /* positive definite: the leading principal minors are positive (Sylvester) */
     double(*r)[3] = rb->rotational.m;
     if (!(rb->translational[0] > 0 && rb->translational[1] > 0 && rb->translational[2] > 0))
         return false;
-    if (!(r[0][0] > 0 && r[1][1] > 0 && r[0][0] * r[2][2] - r[0][2] * r[2][0] > 0)) return false;
+    double minor2 = r[0][0] * r[1][1] - r[0][1] * r[1][0];
+    double det = r[0][0] * (r[1][1] * r[2][2] - r[1][2] * r[2][1]) - r[0][1] * (r[1][0] * r[2][2] - r[1][2] * r[2][0]) +
+                 r[0][2] * (r[1][0] * r[2][1] - r[1][1] * r[2][0]);
+    if (!(r[0][0] > 0 && minor2 > 0 && det > 0)) return false;
     return invert3(&rb->rotational, &rb->rotationalInverse);
 }
 

@@ -77,3 +77,15 @@ double fc_WingCommand(const fc_WingControl *wc, const fc_ApparentWind *aw, doubl
     double delta = remainder(beta + s * a, 2.0 * 3.14159265358979323846);
     return delta;
 }
+
+double fc_WingFeatherCommand(const fc_ApparentWind *aw, double current)
+{
+    /* zero angle of attack: the chord along the wing's motion through the air
+     * d = -V_aw / |V_aw| (the flow normal to the mast), leading edge first, or
+     * trailing edge first, both give no lift on the symmetric section; of the
+     * two the one nearest the current wing angle, so that the command stays
+     * continuous as the apparent wind turns. No apparent wind: hold. */
+    if (!(hypot(aw->v[0], aw->v[1]) > 1e-9)) return current;
+    double beta = atan2(-aw->v[1], -aw->v[0]); /* direction of d */
+    return current + remainder(beta - current, 3.14159265358979323846);
+}

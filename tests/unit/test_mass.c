@@ -28,6 +28,10 @@ int main(void)
     CHECK_NEAR(&c, mp.inertia[1], 17.0, 1e-13, "Iyy");
     CHECK_NEAR(&c, mp.inertia[2], 12.0, 1e-13, "Izz");
     CHECK_NEAR(&c, mp.inertia[3], 6.5, 1e-13, "Ixz");
+    /* Ixy = 2 (-1)(-0.5) + 1 (2)(-0.5) + 1 (0)(1.5) = 0;
+     * Iyz = 2 (-0.5)(-0.5) + 1 (-0.5)(2.5) + 1 (1.5)(-1.5) = -3 */
+    CHECK_NEAR(&c, mp.inertia[4], 0.0, 1e-13, "Ixy");
+    CHECK_NEAR(&c, mp.inertia[5], -3.0, 1e-13, "Iyz");
 
     /* The paper's yacht (Table 2 with the estimated positions of data.md):
      * m = 1400 + 445 + 525 = 2370 kg;
@@ -43,9 +47,36 @@ int main(void)
     CHECK_NEAR(&c, mp.cg[0], 15505.5 / 2370.0, 1e-12, "yacht xG");
     CHECK_NEAR(&c, mp.cg[2], 4522.5 / 2370.0, 1e-12, "yacht zG");
 
+    /* the crew on the starboard hull (crew.side = -1, y = -3.8417875 m):
+     * yG = 525 x -3.8417875 / 2370 = -0.851029 m; about G, with
+     * sum m x y = 525 x 5.5 x -3.8417875 = -11093.161 and
+     * sum m y z = 525 x -3.8417875 x 0.9 = -1815.245:
+     * Ixy = -11093.161 - 2370 xG yG = 2102.467 kg m2,
+     * Iyz = -1815.245 - 2370 yG zG = 2033.534 kg m2, and Ixx and Izz grow by
+     * sum m y^2 - 2370 yG^2 = 7748.6 - 1716.5 = 6032.18 kg m2 */
+    fc_MassProperties centre = mp;
+    yacht[2].cg[1] = -3.8417875;
+    mp = fc_MassCompose(yacht, 3);
+    CHECK_NEAR(&c, mp.cg[1], -525.0 * 3.8417875 / 2370.0, 1e-12, "crew to starboard: yG");
+    CHECK_NEAR(&c, mp.inertia[4], 2102.4668, 1e-3, "crew to starboard: Ixy");
+    CHECK_NEAR(&c, mp.inertia[5], 2033.5335, 1e-3, "crew to starboard: Iyz");
+    CHECK_NEAR(&c, mp.inertia[0] - centre.inertia[0], 6032.1760, 1e-3, "crew to starboard: Ixx grows");
+    CHECK_NEAR(&c, mp.inertia[2] - centre.inertia[2], 6032.1760, 1e-3, "crew to starboard: Izz grows");
+    CHECK_NEAR(&c, mp.inertia[1], centre.inertia[1], 1e-9, "crew to starboard: Iyy unchanged");
+
     /* the rigid body refuses an inertia that is not positive definite */
     fc_MassProperties bad = {1.0, {0, 0, 0}, {1.0, 1.0, 1.0, 2.0}}; /* Ix Iz < Ixz^2 */
     fc_RigidBody rb;
     CHECK_TRUE(&c, !fc_RigidBodyInit(&rb, &bad, NULL), "indefinite inertia refused");
+    /* ... also through its products Ixy, Iyz: diagonal 1, Ixy = Iyz = 0.8 gives
+     * det = 1 - 2 (0.64) = -0.28 */
+    fc_MassProperties badProducts = {1.0, {0, 0, 0}, {1.0, 1.0, 1.0, 0.0, 0.8, 0.8}};
+    CHECK_TRUE(&c, !fc_RigidBodyInit(&rb, &badProducts, NULL), "indefinite inertia (products) refused");
+    /* the products enter I_G with a minus sign: I_G (1, 0, 0) = (Ix, -Ixy, -Ixz) */
+    fc_MassProperties products = {1.0, {0, 0, 0}, {3.0, 4.0, 5.0, 0.5, 0.25, 0.125}};
+    CHECK_TRUE(&c, fc_RigidBodyInit(&rb, &products, NULL), "positive definite with products");
+    CHECK_NEAR(&c, rb.inertia.m[1][0], -0.25, 0.0, "I_G: -Ixy");
+    CHECK_NEAR(&c, rb.inertia.m[2][1], -0.125, 0.0, "I_G: -Iyz");
+    CHECK_NEAR(&c, rb.inertia.m[0][2], -0.5, 0.0, "I_G: -Ixz");
     return fc_TestFinish(&c);
 }

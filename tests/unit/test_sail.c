@@ -79,6 +79,69 @@ int main(void)
     CHECK_TRUE(&c, o.apparentWindAngle < 0.0, "apparent wind from starboard (angle < 0)");
     fc_ModelDestroy(m);
 
+    /* the feathered wing (wing.feather): zero angle of attack, so no lift,
+     * only the section's zero-lift drag along the apparent wind, for the
+     * wind from ahead, the beam and astern (the chord then trailing edge
+     * first, within the +-90 deg of the actuator) */
+    {
+        const double from[] = {-20 * DEG, -90 * DEG, 30 * DEG, 170 * DEG};
+        for (int j = 0; j < 4; j++) {
+            nu[0] = 3.0;
+            fc_ApparentWind af = fc_ApparentWindAt(ce, &k, 8.0, from[j]);
+            double a = 1.0, wa = fc_WingFeatherCommand(&af, 0.1);
+            fc_Wrench wf = fc_SailWrench(&cfg.sail, ce, wa, &af, 1.225, &a);
+            double q = 0.5 * 1.225 * af.speed * af.speed * cfg.sail.area;
+            /* the force along the apparent wind: F . V / |V| = D = q C_D0 */
+            double along = (wf.f[0] * af.v[0] + wf.f[1] * af.v[1]) / hypot(af.v[0], af.v[1]);
+            printf("feathered, wind from %.0f deg: wing %.2f deg, alpha %.2e rad, drag %.2f N (q C_D0 %.2f N)\n",
+                   from[j] / DEG, wa / DEG, a, along, q * cfg.sail.section.cd0);
+            CHECK_NEAR(&c, remainder(a, PI), 0.0, 1e-12, "feathered: zero angle of attack");
+            CHECK_TRUE(&c, fabs(wa) <= 90 * DEG + 1e-12, "feathered: within the +-90 deg of the actuator (%g deg)",
+                       wa / DEG);
+            CHECK_NEAR(&c, along, q * cfg.sail.section.cd0, 1e-9 * q, "feathered: drag q A C_D0 along the wind");
+        }
+        nu[0] = 0.0;
+    }
+    {
+        /* in a no-wind turn the wing, feathered, follows the relative wind
+         * of the turn within its 20 deg/s and carries no side force; held at
+         * zero it carries a side force (the windage of the turn) */
+        fc_ModelDef dt = fc_DefaultModelDef();
+        dt.initialSpeed = 9.0;
+        fc_Inputs it = fc_DefaultInputs();
+        it.speedTarget = 9.0;
+        double sideForce[2], wingAngle[2], fastest = 0.0;
+        for (int feather = 0; feather < 2; feather++) {
+            dt.wingFeather = feather;
+            fc_Model *mt = fc_ModelCreate(&cfg, hull, &dt, &it, 0, err, sizeof err);
+            CHECK_TRUE(&c, mt != NULL, "%s", err);
+            fc_Inputs turnIn = it;
+            turnIn.rudderCommand = 35 * DEG;
+            fc_ModelSetInputs(mt, &turnIn);
+            fc_Outputs ot;
+            fc_ModelOutputs(mt, &ot);
+            double prev = ot.wing;
+            for (int j = 1; j <= 400; j++) {
+                fc_ModelAdvance(mt, j * 0.05);
+                fc_ModelOutputs(mt, &ot);
+                fastest = fmax(fastest, fabs(ot.wing - prev) / 0.05);
+                prev = ot.wing;
+            }
+            sideForce[feather] = ot.wrench[FC_WRENCH_SAIL].f[1];
+            wingAngle[feather] = ot.wing;
+            fc_ModelDestroy(mt);
+        }
+        printf("no-wind turn at 9 m/s, 20 s: wing held at 0: Y %.1f N; feathered at %.2f deg: Y %.1f N; fastest "
+               "wing %.2f deg/s\n",
+               sideForce[0], wingAngle[1] / DEG, sideForce[1], fastest / DEG);
+        CHECK_TRUE(&c, fabs(sideForce[0]) > 1000.0, "wing held at 0 in a turn: a side force (%g N)", sideForce[0]);
+        CHECK_TRUE(&c, fabs(wingAngle[1]) > 5 * DEG, "feathered: the wing turned into the relative wind (%g deg)",
+                   wingAngle[1] / DEG);
+        CHECK_TRUE(&c, fabs(sideForce[1]) < 0.05 * fabs(sideForce[0]),
+                   "feathered: no side force but the drag's (%g N)", sideForce[1]);
+        CHECK_TRUE(&c, fastest <= 20 * DEG * 1.0001, "feathered: wing rate within 20 deg/s (%g deg/s)", fastest / DEG);
+    }
+
     /* a harsh gust on the beam capsizes the yacht: FC_DISCARD, state kept */
     in.windSpeed = 60.0;
     in.wingCommand = -10 * DEG;
