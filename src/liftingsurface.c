@@ -54,6 +54,15 @@ static void rotate(const double v[3], const double a[3], double angle, double ou
     for (int i = 0; i < 3; i++) out[i] = v[i] * c + axv[i] * s + a[i] * d;
 }
 
+fc_Surface fc_SurfaceTurned(const fc_Surface *s, const double axis[3], double angle)
+{
+    fc_Surface t = *s;
+    rotate(s->span, axis, angle, t.span);
+    rotate(s->axis, axis, angle, t.axis);
+    rotate(s->chord, axis, angle, t.chord);
+    return t;
+}
+
 fc_Wrench fc_SurfaceWrench(const fc_Surface *s, double angle, const fc_Kinematics *k, const fc_Waves *waves,
                            const fc_Environment *env, double *wet)
 {

@@ -40,6 +40,11 @@ double fc_DragCoefficient(const fc_Section *s, double aspectRatio, double alpha)
  * smoothstep in Fn_h between. 1 deep down. */
 double fc_FreeSurfaceFactor(double h, double c, double U, double g);
 
+/* The surface turned as a whole by `angle` [rad] about the unit `axis` (B)
+ * through its root: span, turning axis and chord rotate together (a V-foil
+ * raked about the body's y axis). */
+fc_Surface fc_SurfaceTurned(const fc_Surface *s, const double axis[3], double angle);
+
 /* The wrench of a surface at actuator angle `angle` [rad] (H 23-25, 29):
  * per strip the relative water velocity (wave orbital velocity minus the
  * strip's own) normal to the span, the angle of attack from it and the turned

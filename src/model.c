@@ -178,10 +178,20 @@ static int evaluate(const fc_Model *m, double t, const double *y, double *ydot, 
         }
     }
     for (int j = 0; j < m->nfoil; j++) {
-        /* the rake turns the lifting parts; an L-foil's vertical shaft keeps its angle */
-        double angle = m->foil[j].axis[2] != 0.0 && m->def.foils == FC_FOILS_L ? 0.0
-                                                                              : m->cfg.foil.incidence + act[FC_ACT_RAKE];
-        fc_Wrench f = fc_SurfaceWrench(&m->foil[j], angle, &k, &m->waves, &m->cfg.env, NULL);
+        fc_Wrench f;
+        if (m->def.foils == FC_FOILS_V) {
+            /* the rake turns the whole V about the body's y axis through its
+             * root (positive: leading edge up); the incidence is its section's
+             * angle about the span */
+            const double pitchAxis[3] = {0.0, -1.0, 0.0};
+            fc_Surface raked = fc_SurfaceTurned(&m->foil[j], pitchAxis, act[FC_ACT_RAKE]);
+            f = fc_SurfaceWrench(&raked, m->cfg.foil.incidence, &k, &m->waves, &m->cfg.env, NULL);
+        } else {
+            /* the L's tip turns about its span, the body's y axis, by incidence
+             * and rake; its vertical shaft keeps its angle */
+            double angle = m->foil[j].axis[2] != 0.0 ? 0.0 : m->cfg.foil.incidence + act[FC_ACT_RAKE];
+            f = fc_SurfaceWrench(&m->foil[j], angle, &k, &m->waves, &m->cfg.env, NULL);
+        }
         fc_WrenchAdd(&w[FC_WRENCH_FOILS], &f);
     }
     w[FC_WRENCH_DAMPING] = fc_DampingWrench(m->b1, m->cfg.damping.quadratic,
@@ -255,7 +265,8 @@ static int rhsCallback(double t, const double *y, double *ydot, void *user)
  *   a positive rake raises the leading edge and the lift;
  * - V-foil: from the root down and inboard at the dihedral, axis along the
  *   port span (against the starboard one), so the lift points up and inboard;
- *   the rake turns its section about its span;
+ *   the incidence turns its section about its span, the rake the whole foil
+ *   about the body's y axis through the root (evaluate);
  * - T-foil: horizontal at each rudder tip, centred on it, axis -y. */
 static void buildFoils(fc_Model *m)
 {

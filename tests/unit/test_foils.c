@@ -99,6 +99,31 @@ int main(void)
         CHECK_NEAR(&c, w.f[2], lift * cos(f->vDihedral), 1e-4 * lift, "V lift tilted by the dihedral: up");
         CHECK_NEAR(&c, w.f[1], inboard * lift * sin(f->vDihedral), 1e-4 * lift, "V lift: inboard");
     }
+    {
+        /* the rake turns the whole V about the body's y axis (model.c): of a
+         * rotation theta about y, the part along the span (theta cos(dihedral))
+         * turns the section, the rest sweeps the foil; so the lift per rake is
+         * cos(dihedral) of the lift per angle of the section about its span,
+         * to first order. Central differences at +-0.5 deg about the
+         * incidence, flow 10 m/s from ahead. */
+        const double pitchAxis[3] = {0, -1, 0}, h = 0.5 * DEG;
+        fc_Surface up = fc_SurfaceTurned(&V[1], pitchAxis, h), down = fc_SurfaceTurned(&V[1], pitchAxis, -h);
+        double dLy = hypot(flow(&up, f->incidence, 0).f[1], flow(&up, f->incidence, 0).f[2]) -
+                     hypot(flow(&down, f->incidence, 0).f[1], flow(&down, f->incidence, 0).f[2]);
+        double dLs = hypot(flow(&V[1], f->incidence + h, 0).f[1], flow(&V[1], f->incidence + h, 0).f[2]) -
+                     hypot(flow(&V[1], f->incidence - h, 0).f[1], flow(&V[1], f->incidence - h, 0).f[2]);
+        printf("V rake at 10 m/s, per deg: lift %.1f N about y, %.1f N about the span (ratio %.4f, cos 45 deg "
+               "%.4f); vertical lift %.1f against %.1f N\n",
+               dLy / (2 * h / DEG), dLs / (2 * h / DEG), dLy / dLs, cos(f->vDihedral),
+               (flow(&up, f->incidence, 0).f[2] - flow(&down, f->incidence, 0).f[2]) / (2 * h / DEG),
+               (flow(&V[1], f->incidence + h, 0).f[2] - flow(&V[1], f->incidence - h, 0).f[2]) / (2 * h / DEG));
+        CHECK_NEAR(&c, dLy / dLs, cos(f->vDihedral), 2e-3, "V rake about y: cos(dihedral) of the section's lift slope");
+        /* the span (0, -cos G, -sin G) of the port V turned by h about -y: its
+         * lower end forward by sin G sin h, its y untouched */
+        CHECK_NEAR(&c, up.span[0], sin(f->vDihedral) * sin(h), 1e-15,
+                   "V rake about y: a positive rake swings the foil's lower end forward");
+        CHECK_NEAR(&c, up.span[1], V[1].span[1], 1e-15, "V rake about y: the span's y unchanged");
+    }
     fc_ModelDestroy(mV);
     return fc_TestFinish(&c);
 }
