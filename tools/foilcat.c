@@ -327,6 +327,8 @@ static int fcm_maneuver_prepare(fcm_context *ctx, int zigzag, char *err, size_t 
     if (fcm_set_number(ctx, "initial.heading", 0.0, err, errlen) != 0) return -1;
     if (fcm_assign_set(ctx->assign, ctx->fmu, "rudder.autopilot", "false", err, errlen) != 0)
         return -1;
+    /* a wing that is not sailing is eased to the apparent wind (docs/maneuvers.md) */
+    if (fcm_assign_set(ctx->assign, ctx->fmu, "wing.feather", "true", err, errlen) != 0) return -1;
     if (fcm_set_number(ctx, "propulsion.mode", 2, err, errlen) != 0) return -1;
     return fcm_set_number(ctx, "foils", 0, err, errlen);
 }

@@ -632,7 +632,8 @@ def simulate(logic, fmu=None, speed=5.0, stop_time=None, step=STEP, foils=None, 
 
     assign = [("initial.speed", "Real", speed), ("autopilot.speed", "Real", speed),
               ("initial.heading", "Real", 0.0), ("rudder.autopilot", "Boolean", False),
-              ("propulsion.mode", "Integer", 2), ("rudder.command", "Real", 0.0)]
+              ("propulsion.mode", "Integer", 2), ("rudder.command", "Real", 0.0),
+              ("wing.feather", "Boolean", True)]
     if foils is not None:
         assign.append(("foils", "Integer", int(foils)))
     for name, text in settings:

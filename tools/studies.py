@@ -812,8 +812,10 @@ PAPER_DOWNWIND_OVERSHOOT = 2.0  # deg, "downwind overshoot up to about 2 deg" (d
 
 def sail_args():
     wind_from = math.radians(SAIL_HEADING - SAIL_TWA)
+    # the crew to windward: the starboard hull on starboard tack (crew.side -1)
     return ["--set", "propulsion.mode=3", "--set", "wing.controller=true",
-            "--set", f"wind.speed={SAIL_TWS:g}", "--set", f"wind.direction={wind_from:.12g}"]
+            "--set", f"wind.speed={SAIL_TWS:g}", "--set", f"wind.direction={wind_from:.12g}",
+            "--set", "crew.side=-1"]
 
 
 # propulsion of the sailing studies: the wing in the wind, and, while the

@@ -347,9 +347,10 @@ def run_straight(fmu, speed, stop_time, step, foils, settings):
     initial.speed = autopilot.speed = U0, and the time averages of the whole
     run (trapezoidal, as the master's fcm_mean)."""
     # tools/maneuvers.py's set-up differs from the FMU's defaults only in
-    # propulsion.mode (2 there): put the default back, before the case's --set
+    # propulsion.mode (2 there) and wing.feather (true there): put the
+    # defaults back, before the case's --set
     s = mv.simulate(StraightLogic(), fmu, speed, stop_time, step, foils,
-                    [("propulsion.mode", "1")] + list(settings))
+                    [("propulsion.mode", "1"), ("wing.feather", "false")] + list(settings))
     t = s["time"]
     return dict(speed_mean=mv.time_average(t, s["speed"]), x_final=float(s["position.x"][-1]),
                 y_final=float(s["position.y"][-1]),
