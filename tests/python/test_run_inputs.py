@@ -41,6 +41,7 @@ def test_rudder_step_csv_reproduces_turning_circle(master_path, fmu_path, tmp_pa
     run = master([master_path, "run", "--inputs", inputs, "--fmu", fmu_path,
                   "--speed", SPEED, "--foils", "none", "--set", "propulsion.mode=2",
                   "--set", "rudder.autopilot=false", "--set", "initial.heading=0",
+                  "--set", "wing.feather=true",
                   "--stop-time", repr(t_end), "--json", "--out", run_csv])
     s = mv.read_csv(str(run_csv))
 
@@ -56,7 +57,11 @@ def test_rudder_step_csv_reproduces_turning_circle(master_path, fmu_path, tmp_pa
 
     # the run's own metrics
     assert run["time_final"] == pytest.approx(t_end, abs=1e-12)
-    assert run["heading_change"] == pytest.approx(tc["heading_change"], rel=1e-12)
+    # run's heading change is from t = 0, the turning circle's from the
+    # execute: they differ by the heading at the execute (the approach's
+    # yaw, of order 1e-8 deg with the wing feathered to the relative wind)
+    yaw_e = math.degrees(float(np.interp(TE, t, np.asarray(s["attitude.yaw"]))) - float(s["attitude.yaw"][0]))
+    assert run["heading_change"] == pytest.approx(tc["heading_change"] + yaw_e, rel=1e-12)
     assert run["rudder_max"] == pytest.approx(RUDDER, abs=0.01)
 
     # turning-circle metrics measured from the run's CSV (Python) against the
