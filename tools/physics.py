@@ -290,20 +290,33 @@ def study_zigzag(runner, outdir):
 
 # --------------------------------------------------------------- feather
 
+def steady_wetted(m, s):
+    """The mean S/S0 over the steady turn: 360-720 deg of heading change after the execute."""
+    te = m.get("execute_time", 20.0)
+    psi = np.abs(s["attitude.yaw"] - np.interp(te, s["time"], s["attitude.yaw"])) / DEG
+    w = (s["time"] >= te) & (psi >= 360.0) & (psi <= 720.0)
+    return float(np.mean(s["wettedSurface.ratio"][w])) if np.any(w) else math.nan
+
+
 def study_feather(runner, outdir):
     rows = []
-    for fn in (0.3, 0.5, 0.7, 0.85):
+    foilers = ["--set", "propulsion.mode=1", "--set", "foil.controller=true", "--set", "tfoil.controller=true"]
+    cases = [("bare, thrust", fn, ["--foils", "none"]) for fn in (0.3, 0.5, 0.7, 0.85)]
+    cases += [(f"{f}-foils, speed", fn, ["--foils", f] + foilers) for f in ("L", "V") for fn in (0.7, 0.85)]
+    for label, fn, args in cases:
         u = fn * math.sqrt(G * L)
-        cells = [fn, u]
+        cells = [label, fn, u]
         for feather in ("false", "true"):
-            m, s = runner.run(f"feather-{feather}-Fn{fn}", ["turning-circle", "--speed", f"{u:.6g}",
-                                                            "--set", f"wing.feather={feather}"])
-            cells += [m["tactical_diameter_L"], m["roll_mean"]]
+            m, s = runner.run(f"feather-{label.split(',')[0]}-{feather}-Fn{fn}",
+                              ["turning-circle", "--speed", f"{u:.6g}"] + args + ["--set", f"wing.feather={feather}"])
+            cells += [m["tactical_diameter_L"], m["roll_mean"], steady_wetted(m, s)]
         rows.append(cells)
-    text = ["Bare hull, 35 deg turning circles (constant thrust), the wing held at zero angle "
-            "(wing.feather=false) or feathered (true):", "",
-            table(rows, ["Fn", "U0 m/s", "TD/L held", "roll deg held", "TD/L feathered", "roll deg feathered"],
-                  ["{:.2f}", "{:.3f}", "{:.3f}", "{:.2f}", "{:.3f}", "{:.2f}"])]
+    text = ["35 deg turning circles, the wing held at zero angle (wing.feather=false) or feathered (true); "
+            "the bare hull at constant thrust (the maneuvers' default), the foilers at prescribed speed with "
+            "their controllers (as the studies); S/S0 the mean wetted-surface ratio over the steady turn:", "",
+            table(rows, ["case", "Fn", "U0 m/s", "TD/L held", "roll deg held", "S/S0 held", "TD/L feathered",
+                         "roll deg feathered", "S/S0 feathered"],
+                  ["{}", "{:.2f}", "{:.3f}", "{:.3f}", "{:.2f}", "{:.2f}", "{:.3f}", "{:.2f}", "{:.2f}"])]
     emit(outdir, "feather", "\n".join(text))
 
 
