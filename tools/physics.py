@@ -231,6 +231,33 @@ def study_strong_wind(runner, outdir):
             text += ["", "Drive = the flying drag (%.0f N) at a wing angle of %.2f deg (angle of attack %.2f deg): "
                      "sail Y %.0f N, sail K %.1f kN m" % (drag, lerp(0), lerp(1), lerp(3), lerp(4))]
             break
+    # more righting alone: the crew unphysically far out (9 m, 46 kN m)
+    path = runner.variant("crew-9m", [(r'<hikingY unit="m">[^<]*</hikingY>', '<hikingY unit="m">9.0</hikingY>')])
+    args = (["straight", "--foils", "L", "--speed", f"{SAIL_SPEED}", "--stop-time", "90",
+             "--set", "propulsion.mode=3", "--set", "wing.controller=true"] + WIND + CONTROLLERS
+            + ["--set", "crew.side=-1", "--set", f"config={path}"])
+    _, s = runner.run("strong-wind-crew-9m", args)
+    g = lambda k: mean_after(s, k, 60.0)
+    text += ["", "With the crew 9 m out (crew/hikingY, not a physical value): speed %.2f m/s, roll %.2f deg, "
+             "S/S0 %.3f, sail X %.0f N, wing angle %.1f deg (means over the last 30 s)" % (
+                 g("speed"), g("attitude.roll") / DEG, g("wettedSurface.ratio"), g("force.sail.X"),
+                 g("wing.angle") / DEG)]
+    # the same run off the wind: the true wind angle widened
+    rows = []
+    for twa in (60, 75, 90, 105, 120):
+        args = (["straight", "--foils", "L", "--speed", f"{SAIL_SPEED}", "--stop-time", "90",
+                 "--set", "propulsion.mode=3", "--set", "wing.controller=true", "--set", "wind.speed=15.43",
+                 "--set", f"wind.direction={-twa * DEG:.6g}"] + CONTROLLERS + ["--set", "crew.side=-1"])
+        _, s = runner.run(f"strong-wind-twa{twa}", args)
+        g = lambda k: mean_after(s, k, 60.0)
+        w = s["time"] >= 60.0
+        rows.append((twa, g("speed"), g("attitude.roll") / DEG, g("wettedSurface.ratio"),
+                     float(np.max(s["wettedSurface.ratio"][w])), -g("wind.apparentAngle") / DEG,
+                     g("force.sail.X"), g("force.sail.K") / 1e3))
+    text += ["", "The strong-wind run (crew to windward) at wider true wind angles, means over the last 30 s:", "",
+             table(rows, ["TWA deg", "speed m/s", "roll deg", "S/S0", "S/S0 max", "AWA deg", "sail X N",
+                          "sail K kN m"],
+                   ["{:d}", "{:.2f}", "{:.2f}", "{:.3f}", "{:.3f}", "{:.1f}", "{:.0f}", "{:.1f}"])]
     emit(outdir, "strong-wind", "\n".join(text))
 
 
