@@ -199,8 +199,8 @@
     <modelLength unit="m">3.00</modelLength>   <!-- Delft 372 L_WL (data.md) -->
     <modelDraft unit="m">0.15</modelDraft>     <!-- Delft 372 draft (data.md) -->
     <!-- Surge: the calm-water resistance R_T(Fn) of the Delft 372 model (both
-         hulls, fresh water; van 't Veer 1998 tank data as tabulated by
-         NepTech, data.md) as C_T,m = R_T / (1/2 rho S U^2), taken to the
+         hulls, fresh water; van 't Veer 1998 tank data as tabulated in
+         NepTech's CFD report) as C_T,m = R_T / (1/2 rho S U^2), taken to the
          yacht at equal Fn by the ITTC-1978 method (src/resistance.c):
          C_T,s = C_T,m - (1 + k) (C_F(Re_m) - C_F(Re_s)), ITTC-1957 line,
          on S_w0 of the mesh; the table, not the X_u u + 1/2 X_uu u^2
