@@ -5,11 +5,13 @@ the linux64 library): one scenario, its metrics as --json prints them.
                        --windows FOILCAT.EXE --wine WINE --wine-fmu Z:FMU -- SCENARIO ARGS...
 
 Every metric must be present in both and agree within R relative to its own
-size: |w - l| <= R max(|w|, |l|); a metric that is null is null in both. A
-metric below F in both runs is noise, not compared: round-off (F 1e-12) for
-what is zero by symmetry (the roll and the lateral offset of a straight
-run), and with the adaptive solver its absolute tolerance (1e-6 m and rad,
-F 5.8e-5 in the metrics' degrees) for the amplitudes of a steady turn. The
+size and F absolute: |w - l| <= R max(|w|, |l|) + F, the form of the
+solvers' own error control (rtol |y| + atol); a metric that is null is null
+in both. F is round-off (1e-12) for the fixed-step solver, and for the
+adaptive one its absolute tolerance (1e-6 m and rad, 5.8e-5 in the metrics'
+degrees): the amplitudes of a steady turn, a few 1e-4 deg, are the solver's
+error and differ between the platforms' libm by about 1e-6 deg. A metric
+below F in both runs is listed as noise. The
 timings (wall_time, real_time_factor) are left out. Prints every metric with
 its relative difference, largest first.
 """
@@ -67,10 +69,11 @@ def main():
             noise.append((key, l, w))
             continue
         rows.append((rel, key, l, w))
-        if not rel <= a.rtol:
-            bad.append(f"{key}: Linux {l!r}, Windows {w!r}: relative difference {rel:.3g} > {a.rtol:g}")
+        if not abs(w - l) <= a.rtol * scale + a.floor:
+            bad.append(f"{key}: Linux {l!r}, Windows {w!r}: difference {abs(w - l):.3g} > "
+                       f"{a.rtol:g} x {scale:.3g} + {a.floor:g}")
     rows.sort(reverse=True)
-    print(f"{len(rows)} metrics of '{' '.join(a.args)}', largest relative difference first (tolerance {a.rtol:g}):")
+    print(f"{len(rows)} metrics of '{' '.join(a.args)}', largest relative difference first (tolerance {a.rtol:g} relative + {a.floor:g}):")
     for rel, key, l, w in rows:
         print(f"  {rel:9.2e}  {key:32s} Linux {l!r:>24}  Windows {w!r:>24}")
     for key, l, w in noise:

@@ -15,6 +15,7 @@ COMMANDS = {
     "metrics": ("maneuvers", "main", True, "the maneuver metrics of a recorded CSV"),
     "table": ("maneuvers", "main", True, "the metrics table of maneuver results (JSON)"),
     "studies": ("studies", "main", False, "the paper's foil studies through the C master"),
+    "physics": ("physics", "main", False, "the physics checks the docs quote, through the C master"),
     "sweep": ("sweep", "main", False, "a parameter sweep on Dask"),
     "report": ("report", "main", False, "the report page of a results folder"),
     "reference": ("reference", "main", False, "check or regenerate the reference results"),

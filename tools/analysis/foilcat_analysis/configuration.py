@@ -29,10 +29,17 @@ FROUDE_POWER = {
     "deg/s": -0.5, "rad/s": -0.5, "rad/m": -1.0, "deg.s/m": -0.5,
     "1": 0.0, "deg": 0.0, "rad": 0.0, "rad/rad": 0.0, "1/deg": 0.0, "1/rad": 0.0,
     "kg/m3": 0.0, "m/s2": 0.0,
+    # the water's kinematic viscosity too, so that the yacht's Reynolds number
+    # U L / nu, and with it the full-scale friction correction, is kept: a
+    # similar yacht in a similar fluid, every force scaled as s^3
+    "m2/s": 1.5,
     # the quadratic damping coefficients (zero in the default yacht)
     "N.s2/m2": 1.0, "N.m.s2/rad2": 5.0,
 }
-MODEL_DATA = ("hullForces/modelLength", "hullForces/modelDraft", "hullForces/resistance")
+# the Delft 372 tank model's data, which describe the tank test and stay as they are
+MODEL_DATA = ("hullForces/modelLength", "hullForces/modelDraft",
+              "hullForces/resistance/modelWettedSurface", "hullForces/resistance/modelWaterDensity",
+              "hullForces/resistance/modelViscosity", "hullForces/resistance/point")
 
 
 def _paths(root):
@@ -64,9 +71,10 @@ def read_value(path, config=DEFAULT):
 
 
 def write_copy(out_dir, changes=(), config=DEFAULT, mesh_scale=1.0):
-    """Writes out_dir/yacht.xml with `changes` [(element path, new value)]
-    and the configuration's mesh (scaled by mesh_scale, exactly for a power
-    of two) beside it; returns the copy's absolute path."""
+    """Writes out_dir/yacht.xml with `changes` [(element path, new value: a
+    number, or text as it is, e.g. "true")] and the configuration's mesh
+    (scaled by mesh_scale, exactly for a power of two) beside it; returns
+    the copy's absolute path."""
     out_dir = pathlib.Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     tree = ET.parse(config)
@@ -75,7 +83,7 @@ def write_copy(out_dir, changes=(), config=DEFAULT, mesh_scale=1.0):
         el = root.find(path)
         if el is None:
             raise KeyError(f"{config}: no element {path}")
-        el.text = repr(float(value))
+        el.text = value if isinstance(value, str) else repr(float(value))
     tree.write(out_dir / "yacht.xml", encoding="UTF-8", xml_declaration=True)
     mesh = _mesh(root)
     src = pathlib.Path(config).parent / mesh

@@ -71,7 +71,8 @@ def simulate(logic, fmu=None, speed=5.0, stop_time=None, step=STEP, foils=None, 
 
     assign = [("initial.speed", "Real", speed), ("autopilot.speed", "Real", speed),
               ("initial.heading", "Real", 0.0), ("rudder.autopilot", "Boolean", False),
-              ("propulsion.mode", "Integer", 2), ("rudder.command", "Real", 0.0)]
+              ("propulsion.mode", "Integer", 2), ("rudder.command", "Real", 0.0),
+              ("wing.feather", "Boolean", True)]
     if foils is not None:
         assign.append(("foils", "Integer", int(foils)))
     for name, text in settings:
@@ -213,9 +214,10 @@ def run_straight(fmu, speed, stop_time, step, foils, settings):
     = 0) with initial.speed = autopilot.speed = U0, and the time averages of
     the whole run (trapezoidal, as the master's fcm_mean)."""
     # simulate's set-up differs from the FMU's defaults only in
-    # propulsion.mode (2 there): put the default back, before the case's --set
+    # propulsion.mode (2 there) and wing.feather (true there): put the
+    # defaults back, before the case's --set
     s = simulate(StraightLogic(), fmu, speed, stop_time, step, foils,
-                 [("propulsion.mode", "1")] + list(settings))
+                 [("propulsion.mode", "1"), ("wing.feather", "false")] + list(settings))
     t = s["time"]
     return dict(speed_mean=time_average(t, s["speed"]), x_final=float(s["position.x"][-1]),
                 y_final=float(s["position.y"][-1]),

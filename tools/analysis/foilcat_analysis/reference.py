@@ -77,6 +77,16 @@ GROUPS = {
                         {"studies": ["sailing"], "tables": ["sailing"]}),
     "studies-seaway": ("course keeping in quartering waves (section 8)",
                        {"studies": ["seaway"], "tables": ["seaway", "seaway-ratio"]}),
+    "physics-resistance": ("the resistance before and after the full-scale correction (docs/model.md)",
+                           {"command": "physics", "studies": ["resistance"],
+                            "tables": ["resistance", "resistance-formfactor", "resistance-prohaska"]}),
+    "physics-strong-wind": ("the paper's strong-wind case and its moment budget (docs/foil-studies.md)",
+                            {"command": "physics", "studies": ["strong-wind"],
+                             "tables": ["strong-wind", "strong-wind-wing", "strong-wind-budget"]}),
+    "physics-zigzag": ("what sets the 20/20 zigzag's overshoot (docs/foil-studies.md)",
+                       {"command": "physics", "studies": ["zigzag"], "tables": ["zigzag-sensitivity"]}),
+    "physics-feather": ("turning circles with the wing held and feathered (docs/foil-studies.md)",
+                        {"command": "physics", "studies": ["feather"], "tables": ["feather"]}),
 }
 # the rows of a table without a `case` column are keyed by these
 TABLE_KEYS = {"trudder-fit": ["tfoil_deg"], "seaway-ratio": ["propulsion"]}
@@ -162,8 +172,8 @@ def run_group(group, master=None, fmu=None, config=None, jobs=2, extra=(), serie
                 out[name] = dict(command=f"foilcat {args}", metrics=m)
         return out
     with tempfile.TemporaryDirectory(prefix=f"foilcat-reference-{group}-") as tmp:
-        cmd = [sys.executable, "-m", "foilcat_analysis", "studies", *spec["studies"], "--out", tmp,
-               "--master", master, "--jobs", str(jobs)]
+        cmd = [sys.executable, "-m", "foilcat_analysis", spec.get("command", "studies"), *spec["studies"],
+               "--out", tmp, "--master", master, "--jobs", str(jobs)]
         if fmu:
             cmd += ["--fmu", fmu]
         if config:
