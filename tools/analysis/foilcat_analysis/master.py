@@ -5,12 +5,15 @@ of --json and the CSV of --out), a Runner that runs cases a few at a time."""
 
 import concurrent.futures as cf
 import json
+import os
 import pathlib
 import subprocess
+import sys
 import threading
 
 from .files import read_csv
 from .fmpy_driver import classify_failure
+from .paths import default_master
 
 OK, REFUSED, FAILED = "ok", "refused", "failed"
 
@@ -113,3 +116,27 @@ class Runner:
         return cases
 
 
+def add_run_arguments(ap, out):
+    """The options every command that runs the C master takes: its results
+    folder (default `out`), the master, the FMU, a configuration, --set and
+    the number of cases run at a time."""
+    ap.add_argument("--out", default=str(out), help="results folder")
+    ap.add_argument("--master", default=default_master())
+    ap.add_argument("--fmu", default=os.environ.get("FOILCAT_FMU") or None)
+    ap.add_argument("--config", help="another yacht configuration (the FMU's config parameter, "
+                                    "an absolute path) for every run")
+    ap.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
+                    help="any FMU variable for every run (the master's --set, after the study's)")
+    ap.add_argument("--jobs", type=int, default=2, help="cases run at a time (default 2)")
+
+
+def check_run_arguments(ap, a, tag, studies):
+    """Refuses unknown study names (through ap.error) and a missing master
+    (a message, status 1); 0 when the run can go."""
+    unknown = [x for x in a.study if x not in ("all",) + tuple(studies)]
+    if unknown:
+        ap.error(f"unknown study {', '.join(unknown)} (all, {', '.join(studies)})")
+    if not os.access(a.master, os.X_OK):
+        print(f"{tag}: the C master {a.master} is missing (build it with tools/setup.sh)", file=sys.stderr)
+        return 1
+    return 0

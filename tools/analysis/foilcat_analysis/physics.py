@@ -49,8 +49,8 @@ import numpy as np
 from . import configuration
 from . import metrics as mv
 from .fmpy_driver import configuration_constants
-from .master import OK, Case, Runner, say
-from .paths import ROOT, default_master
+from .master import OK, Case, Runner, add_run_arguments, check_run_arguments, say
+from .paths import ROOT
 from .tables import write_table as _write_table
 
 DEG = math.pi / 180.0
@@ -560,19 +560,9 @@ def main(argv=None):
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("study", nargs="*", default=["all"], metavar="STUDY",
                     help="all (the default) or one or more of " + ", ".join(STUDIES))
-    ap.add_argument("--out", default=str(ROOT / "results" / "physics"), help="results folder")
-    ap.add_argument("--master", default=default_master())
-    ap.add_argument("--fmu", default=os.environ.get("FOILCAT_FMU") or None)
-    ap.add_argument("--config", help="another yacht configuration for every run (an absolute path)")
-    ap.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
-                    help="any FMU variable for every run (the master's --set, after the study's)")
-    ap.add_argument("--jobs", type=int, default=2, help="cases run at a time (default 2)")
+    add_run_arguments(ap, ROOT / "results" / "physics")
     a = ap.parse_args(argv)
-    unknown = [x for x in a.study if x not in ("all",) + STUDIES]
-    if unknown:
-        ap.error(f"unknown study {', '.join(unknown)} (all, {', '.join(STUDIES)})")
-    if not os.access(a.master, os.X_OK):
-        print(f"physics: the C master {a.master} is missing (build it with tools/setup.sh)", file=sys.stderr)
+    if check_run_arguments(ap, a, "physics", STUDIES):
         return 1
     outdir = pathlib.Path(a.out)
     outdir.mkdir(parents=True, exist_ok=True)

@@ -81,8 +81,8 @@ import numpy as np
 from . import metrics as mv
 from . import phaseplane as pp
 from . import plots
-from .master import FAILED, OK, REFUSED, Case, Runner, say
-from .paths import ROOT, default_master
+from .master import FAILED, OK, REFUSED, Case, Runner, add_run_arguments, check_run_arguments, say
+from .paths import ROOT
 from .tables import write_table as _write_table
 
 ROLL_LIMIT = 6.0        # deg, the paper's bound on the mean roll in the turn
@@ -702,22 +702,10 @@ def main(argv=None):
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("study", nargs="*", default=["all"], metavar="STUDY",
                    help="all (the default) or one or more of " + ", ".join(STUDIES))
-    p.add_argument("--out", default=str(ROOT / "results" / "studies"), help="results folder")
+    add_run_arguments(p, ROOT / "results" / "studies")
     p.add_argument("--quick", action="store_true", help="reduced set (3 speeds)")
-    p.add_argument("--master", default=default_master())
-    p.add_argument("--fmu", default=os.environ.get("FOILCAT_FMU") or None)
-    p.add_argument("--config", help="another yacht configuration (the FMU's config parameter, "
-                                    "an absolute path) for every run")
-    p.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
-                   help="any FMU variable for every run (the master's --set, after the study's)")
-    p.add_argument("--jobs", type=int, default=2, help="cases run at a time (default 2)")
     a = p.parse_args(argv)
-    unknown = [x for x in a.study if x not in ("all",) + STUDIES]
-    if unknown:
-        p.error(f"unknown study {', '.join(unknown)} (all, {', '.join(STUDIES)})")
-    if not os.access(a.master, os.X_OK):
-        print(f"studies: the C master {a.master} is missing (build it with tools/setup.sh)",
-              file=sys.stderr)
+    if check_run_arguments(p, a, "studies", STUDIES):
         return 1
     outdir = pathlib.Path(a.out)
     outdir.mkdir(parents=True, exist_ok=True)
