@@ -123,6 +123,18 @@ fc_cli_test(step_too_long --fail "fmi2Error.*communication step size 1e\\+09 s i
 fc_cli_test(step_over_budget
   --fail "fmi2Discard.*work budget of 30000 .*shorter communication steps, a larger solver\\.maxStep, or raise solver\\.maxEvaluations"
   -- ${FOILCAT} straight --step 1 --set solver=1 --set solver.maxStep=1e-5)
+# --out (docs/usage.md#output-files): a folder, or a file in a folder that
+# does not exist, refused before the run (here one that would fail at its
+# first step); a device that fills up: a clear error. The signals, the killed
+# master and the full file system are tests/python/test_master_output.py's.
+fc_cli_test(out_is_folder --fail "cannot write '.*/tests/fmu': it is a folder"
+  -- ${FOILCAT} straight --stop-time 1 --out ${CMAKE_CURRENT_BINARY_DIR})
+fc_cli_test(out_before_the_run
+  --fail "cannot write '.*/no-such-folder/x\\.csv': cannot make the temporary file '.*/no-such-folder/x\\.csv\\.tmp-[0-9]+' in its folder: No such file"
+  -- ${FOILCAT} straight --step 1 --set solver=1 --set solver.maxStep=1e-5
+     --out ${CMAKE_CURRENT_BINARY_DIR}/no-such-folder/x.csv)
+fc_cli_test(out_device_full --fail "cannot write '/dev/full': No space left on device"
+  -- ${FOILCAT} straight --stop-time 1 --out /dev/full)
 fc_cli_test(config_climbs_out --fail "'\\.\\./resources/yacht\\.xml': a relative name .* may not leave them with '\\.\\.'"
   -- ${FOILCAT} straight --stop-time 1 --set config=../resources/yacht.xml)
 

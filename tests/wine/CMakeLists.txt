@@ -5,7 +5,10 @@
 #                        the Windows form (test_winpaths.c);
 #   wine.<scenario>      foilcat.exe with the win64 DLL against the Linux
 #                        master with the linux64 library: the same metrics
-#                        (compare_metrics.py; docs/platforms.md).
+#                        (compare_metrics.py; docs/platforms.md);
+#   wine.out_files       foilcat.exe's --out: an older file replaced
+#                        (MoveFileExW), Ctrl-C while writing, a folder refused
+#                        (out_files.py; docs/usage.md#output-files).
 if(FC_PLATFORM STREQUAL "win64")
   add_executable(test_winpaths test_winpaths.c ${PROJECT_SOURCE_DIR}/tests/harness/ft.c
                  ${PROJECT_SOURCE_DIR}/tests/harness/check.c)
@@ -54,6 +57,11 @@ foreach(run ${FC_WINE_RUNS})
                    -- ${args})
   list(APPEND FC_WINE_TESTS wine.${name})
 endforeach()
+add_test(NAME wine.out_files
+         COMMAND ${PROJECT_SOURCE_DIR}/.venv/bin/python ${CMAKE_CURRENT_SOURCE_DIR}/out_files.py
+                 --windows ${FC_WIN64_BIN}/foilcat.exe --wine ${FC_WINE} --wine-fmu ${FC_WINE_FMU}
+                 --folder ${CMAKE_CURRENT_BINARY_DIR}/out-files)
+list(APPEND FC_WINE_TESTS wine.out_files)
 set_tests_properties(${FC_WINE_TESTS} PROPERTIES
   ENVIRONMENT "WINEPREFIX=${FC_WINEPREFIX};WINEDEBUG=-all"
   FIXTURES_REQUIRED fc_wine TIMEOUT 600 LABELS wine)

@@ -1,10 +1,16 @@
 /* foilcat: the operating-system calls of the FMI importer (see fmi_os.h). */
+#if !defined(_WIN32) && !defined(_XOPEN_SOURCE)
+#define _XOPEN_SOURCE 700 /* realpath (an X/Open extension of POSIX) */
+#endif
 #include "fmi_os.h"
 
 #include <errno.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+
+#include <fcntl.h>
+#include <sys/stat.h>
 
 #ifdef _WIN32
 #include <direct.h>
@@ -13,7 +19,6 @@
 #else
 #include <dirent.h>
 #include <dlfcn.h>
-#include <sys/stat.h>
 #include <time.h>
 #include <unistd.h>
 #endif
@@ -94,6 +99,60 @@ FILE *fcm_os_fopen(const char *path, const char *mode)
 int fcm_os_mkdir(const char *path) { FCM_WIDE_CALL(_wmkdir); }
 int fcm_os_unlink(const char *path) { FCM_WIDE_CALL(_wunlink); }
 int fcm_os_rmdir(const char *path) { FCM_WIDE_CALL(_wrmdir); }
+
+FILE *fcm_os_fopen_new(const char *path)
+{
+    wchar_t *w = fcm_wide(path);
+    if (w == NULL) return NULL;
+    int fd = _wopen(w, _O_WRONLY | _O_CREAT | _O_EXCL | _O_BINARY, _S_IREAD | _S_IWRITE);
+    free(w);
+    if (fd < 0) return NULL;
+    FILE *f = _fdopen(fd, "wb");
+    if (f == NULL) _close(fd);
+    return f;
+}
+
+int fcm_os_sync(FILE *f)
+{
+    if (fflush(f) != 0) return -1;
+    return _commit(_fileno(f)) == 0 ? 0 : -1;
+}
+
+int fcm_os_replace(const char *from, const char *to)
+{
+    wchar_t *a = fcm_wide(from), *b = fcm_wide(to);
+    BOOL ok = a && b && MoveFileExW(a, b, MOVEFILE_REPLACE_EXISTING | MOVEFILE_WRITE_THROUGH);
+    DWORD e = ok ? 0 : GetLastError();
+    free(b);
+    free(a);
+    if (ok) return 0;
+    switch (e) {
+    case ERROR_FILE_NOT_FOUND:
+    case ERROR_PATH_NOT_FOUND: errno = ENOENT; break;
+    case ERROR_ACCESS_DENIED:
+    case ERROR_SHARING_VIOLATION: errno = EACCES; break;
+    case ERROR_DISK_FULL:
+    case ERROR_HANDLE_DISK_FULL: errno = ENOSPC; break;
+    case 0: break; /* errno set by fcm_wide */
+    default: errno = EIO; break;
+    }
+    return -1;
+}
+
+char *fcm_os_resolve_link(const char *path)
+{
+    char *s = strdup(path);
+    if (s == NULL) errno = ENOMEM;
+    return s;
+}
+
+int fcm_os_is_std_stream(const char *path)
+{
+    (void)path;
+    return 0;
+}
+
+unsigned long fcm_os_pid(void) { return (unsigned long)GetCurrentProcessId(); }
 
 char *fcm_os_temp_base(void)
 {
@@ -271,6 +330,47 @@ FILE *fcm_os_fopen(const char *path, const char *mode) { return fopen(path, mode
 int fcm_os_mkdir(const char *path) { return mkdir(path, 0700); }
 int fcm_os_unlink(const char *path) { return unlink(path); }
 int fcm_os_rmdir(const char *path) { return rmdir(path); }
+
+FILE *fcm_os_fopen_new(const char *path)
+{
+    int fd = open(path, O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+    if (fd < 0) return NULL;
+    FILE *f = fdopen(fd, "wb");
+    if (f == NULL) {
+        int e = errno;
+        close(fd);
+        errno = e;
+    }
+    return f;
+}
+
+int fcm_os_sync(FILE *f)
+{
+    if (fflush(f) != 0) return -1;
+    return fsync(fileno(f)) == 0 ? 0 : -1;
+}
+
+int fcm_os_replace(const char *from, const char *to) { return rename(from, to); }
+
+char *fcm_os_resolve_link(const char *path)
+{
+    struct stat st;
+    char *s = NULL;
+    if (lstat(path, &st) == 0 && S_ISLNK(st.st_mode)) s = realpath(path, NULL);
+    else if ((s = strdup(path)) == NULL) errno = ENOMEM;
+    return s;
+}
+
+int fcm_os_is_std_stream(const char *path)
+{
+    struct stat st, fd;
+    if (stat(path, &st) != 0) return 0;
+    for (int i = 0; i <= 2; i++)
+        if (fstat(i, &fd) == 0 && fd.st_dev == st.st_dev && fd.st_ino == st.st_ino) return 1;
+    return 0;
+}
+
+unsigned long fcm_os_pid(void) { return (unsigned long)getpid(); }
 
 char *fcm_os_temp_base(void)
 {

@@ -27,6 +27,29 @@ int fcm_os_mkdir(const char *path); /* owner-only where the platform has modes *
 int fcm_os_unlink(const char *path);
 int fcm_os_rmdir(const char *path);
 
+/* A file made for writing ("wb") that did not exist before: O_EXCL, so
+ * NULL with errno EEXIST when `path` exists (of any kind); the permissions
+ * of fopen (0666 less the umask; Windows: read and write). */
+FILE *fcm_os_fopen_new(const char *path);
+/* What was written to `f` flushed to the device: fflush, then fsync
+ * (Windows: _commit), so that a rename after it never makes a name point to
+ * a file whose data are still in the cache when the machine goes down. */
+int fcm_os_sync(FILE *f);
+/* Renames the file `from` to `to` in one step, replacing a file `to` if
+ * there is one: rename (POSIX), MoveFileExW with MOVEFILE_REPLACE_EXISTING
+ * and MOVEFILE_WRITE_THROUGH (Windows). Either `to` is the old file or it
+ * is the new one, never a part of it. */
+int fcm_os_replace(const char *from, const char *to);
+/* `path` itself (a malloc'ed copy), or, when it is a symbolic link, the
+ * file it leads to (realpath); NULL with errno set when a link cannot be
+ * resolved or out of memory. Windows: always a copy. */
+char *fcm_os_resolve_link(const char *path);
+/* Whether `path` is the file this process has as its standard input,
+ * output or error (/dev/stdout, /dev/fd/1, `--out f > f`); Windows: 0. */
+int fcm_os_is_std_stream(const char *path);
+/* The process's id (for temporary names). */
+unsigned long fcm_os_pid(void);
+
 /* The folder of temporary files ($TMPDIR or /tmp; Windows: GetTempPath),
  * malloc'ed, without a trailing separator; NULL if out of memory. */
 char *fcm_os_temp_base(void);

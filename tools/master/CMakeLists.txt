@@ -23,7 +23,7 @@ add_custom_command(
 
 # foilcat: the C master (scenarios, CSV, metrics as table or JSON).
 add_executable(foilcat foilcat.c scenario.c straight.c decay.c maneuver.c waves.c run.c bench.c
-               imo.c ${FC_IMO_HEADER} sim.c report.c)
+               imo.c ${FC_IMO_HEADER} sim.c outfile.c report.c)
 target_include_directories(foilcat PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 target_compile_definitions(foilcat PRIVATE FC_DEFAULT_FMU="${FC_FMU_PATH}"
                            FC_VERSION="${PROJECT_VERSION}")

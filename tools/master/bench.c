@@ -68,7 +68,8 @@ static int fcm_bench_one(fcm_context *ctx, const fcm_bench_case *bc, int solver,
     for (size_t i = 0; i + 1 < 4 && bc->extra[i] != NULL; i += 2)
         o.extra[o.n_extra++] = (fcm_extra){bc->extra[i], bc->extra[i + 1]};
     fcm_assignments a = {NULL, 0, 0};
-    fcm_context c = {&o, ctx->fmu, &a, 0.0, 0.0, NULL, fcm_state_outputs, 0.0, 0.0, 0.0};
+    fcm_context c = {&o, ctx->fmu, &a, 0.0, 0.0, NULL, fcm_state_outputs, 0.0, 0.0, 0.0,
+                     ctx->interrupt};
     int rc = fcm_build_settings(&c, sc, err, errlen);
     c.record = fcm_state_outputs;
     if (rc == 0 && bc->own_run) {

@@ -6,15 +6,21 @@
  * (sim.c), optionally writes the time series as CSV, and prints the
  * scenario's metrics as a table or, with --json, as one JSON object.
  *
- * This file: the command line (options, the settings they make) and main;
- * the scenarios are a table (scenario.h), one file each. */
+ * This file: the command line (options, the settings they make), the
+ * signals that stop a run, and main; the scenarios are a table
+ * (scenario.h), one file each.
+ *
+ * Exit status: 0 done, 1 the run or its output failed, 2 a bad command
+ * line or setting, 128 + N stopped by signal N (130 SIGINT, 143 SIGTERM). */
 #include <errno.h>
 #include <math.h>
+#include <signal.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "outfile.h"
 #include "scenario.h"
 
 #ifndef FC_DEFAULT_FMU
@@ -54,6 +60,53 @@ static void fcm_usage(FILE *out)
             "run works with any FMI 2.0 co-simulation FMU: foilcat run --fmu ANY.fmu --inputs\n"
             "in.csv --out out.csv; the other scenarios need the yacht's variables.\n",
             FC_DEFAULT_FMU);
+}
+
+/* ------------------------------------------------------------------------ */
+/* SIGINT and SIGTERM: a request to stop, honoured between communication
+ * steps and between the rows of --out (sim.c), where the run then ends as
+ * a failure does: the instance freed, the FMU's temporary folder and the
+ * temporary --out file removed, a message, status 128 + N. */
+
+/* The one mutable object of static storage duration in the project, and
+ * only because the C standard leaves no other way: a signal handler may do
+ * no more than assign to a `volatile sig_atomic_t` object of static storage
+ * duration (C11 7.14.1.1p5). It holds the number of the signal that asked
+ * the run to stop, 0 until one did; nothing else is done in the handler. */
+static volatile sig_atomic_t fcm_stop_signal = 0;
+
+static void fcm_on_stop_signal(int sig)
+{
+    fcm_stop_signal = sig;
+}
+
+/* The handler for SIGINT and SIGTERM, for one delivery each: a second
+ * Ctrl-C ends the process at once (SA_RESETHAND; Windows resets a handler
+ * by itself). SIGXFSZ (a file over `ulimit -f`) ignored: the write then
+ * fails with EFBIG, which the output files handle, instead of killing the
+ * process with its temporary file. */
+static void fcm_catch_signals(void)
+{
+#ifdef _WIN32
+    (void)signal(SIGINT, fcm_on_stop_signal);
+    (void)signal(SIGTERM, fcm_on_stop_signal);
+#else
+    struct sigaction sa;
+    memset(&sa, 0, sizeof sa);
+    sigemptyset(&sa.sa_mask);
+    sa.sa_handler = fcm_on_stop_signal;
+    sa.sa_flags = SA_RESETHAND | SA_RESTART;
+    (void)sigaction(SIGINT, &sa, NULL);
+    (void)sigaction(SIGTERM, &sa, NULL);
+    sa.sa_handler = SIG_IGN;
+    sa.sa_flags = 0;
+    (void)sigaction(SIGXFSZ, &sa, NULL);
+#endif
+}
+
+static const char *fcm_signal_name(int sig)
+{
+    return sig == SIGINT ? "SIGINT" : sig == SIGTERM ? "SIGTERM" : "a signal";
 }
 
 /* Parse argv. Returns 0, 1 for --help, 2 for --version, or -1 with a reason. */
@@ -221,12 +274,16 @@ int main(int argc, char **argv)
         status = 2;
         goto done;
     }
+    fcm_catch_signals();
     if (fcm_open(opt.fmu_path, &fmu, err, sizeof err) != 0) goto done;
-    fcm_context ctx = {&opt, fmu, &assign, 0.0, 0.0, &inputs, fcm_state_outputs, 0.0, 0.0, 0.0};
+    fcm_context ctx = {&opt, fmu, &assign, 0.0, 0.0, &inputs, fcm_state_outputs, 0.0, 0.0, 0.0,
+                       &fcm_stop_signal};
     if (fcm_build_settings(&ctx, sc, err, sizeof err) != 0) {
         status = 2;
         goto done;
     }
+    /* --out that cannot be written is found now, not after the run */
+    if (opt.out != NULL && fcm_outfile_check(opt.out, err, sizeof err) != 0) goto done;
     if (sc->run(&ctx, &rep, err, sizeof err) != 0) goto done;
     if (opt.json) {
         fcm_report_json(&rep, stdout);
@@ -247,6 +304,12 @@ done:
     fcm_assign_free(&assign);
     fcm_close(fmu);
     free(opt.sets);
+    int sig = fcm_stop_signal;
+    if (status != 0 && sig != 0) { /* whatever failed, the signal is why */
+        fprintf(stderr, "foilcat: stopped by %s: %s\n", fcm_signal_name(sig),
+                err[0] ? err : "before the run");
+        return 128 + sig;
+    }
     if (status != 0) {
         for (char *p = err; *p != '\0'; p++)
             if (*p == '\n' || *p == '\r') *p = ' ';

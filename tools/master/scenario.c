@@ -57,13 +57,14 @@ const char *const fcm_state_outputs[] = {
 int fcm_run_default(fcm_context *ctx, fcm_controller *ctl, fcm_series *s, char *err, size_t errlen)
 {
     fcm_run_config cfg = {0.0, ctx->stop, ctx->step, ctx->opt->log, ctx->assign, ctl,
-                          ctx->opt->out != NULL ? NULL : ctx->record};
+                          ctx->opt->out != NULL ? NULL : ctx->record, ctx->interrupt};
     if (fcm_run(ctx->fmu, &cfg, s, err, errlen) != 0) return -1;
     const double *rhs = fcm_series_column(s, "solver.rhsCount");
     ctx->sim_time = s->time[s->n_rows - 1] - s->time[0];
     ctx->cpu_time = s->cpu_time;
     ctx->rhs_count = rhs != NULL ? rhs[s->n_rows - 1] : NAN;
-    if (ctx->opt->out != NULL && fcm_series_write_csv(s, ctx->opt->out, err, errlen) != 0) {
+    if (ctx->opt->out != NULL &&
+        fcm_series_write_csv(s, ctx->opt->out, ctx->interrupt, err, errlen) != 0) {
         fcm_series_free(s);
         return -1;
     }
@@ -73,7 +74,7 @@ int fcm_run_default(fcm_context *ctx, fcm_controller *ctl, fcm_series *s, char *
 int fcm_probe(fcm_context *ctx, const char *const *names, size_t n, double *values, char *err,
               size_t errlen)
 {
-    fcm_run_config cfg = {0.0, ctx->step, ctx->step, 0, ctx->assign, NULL, NULL};
+    fcm_run_config cfg = {0.0, ctx->step, ctx->step, 0, ctx->assign, NULL, NULL, ctx->interrupt};
     fcm_series s;
     if (fcm_run(ctx->fmu, &cfg, &s, err, errlen) != 0) return -1;
     for (size_t i = 0; i < n; i++) {

@@ -8,6 +8,7 @@
 #ifndef FCM_SCENARIO_H
 #define FCM_SCENARIO_H
 
+#include <signal.h>
 #include <stddef.h>
 
 #include "fmi_import.h"
@@ -50,6 +51,9 @@ typedef struct {
     const char *const *record;
     /* of the last run: simulated time, CPU time, right-hand sides */
     double sim_time, cpu_time, rhs_count;
+    /* the stop request of SIGINT and SIGTERM (foilcat.c), read between
+     * communication steps and between the rows of --out; NULL: none */
+    const volatile sig_atomic_t *interrupt;
 } fcm_context;
 
 /* What follows from the state: the outputs the FMU gives without an

@@ -1,5 +1,6 @@
 /* foilcat: one co-simulation run (see sim.h). */
 #include "fmi_os.h"
+#include "outfile.h"
 #include "sim.h"
 
 #include <errno.h>
@@ -434,6 +435,10 @@ int fcm_run(const fcm_fmu *fmu, const fcm_run_config *cfg, fcm_series *out, char
     for (size_t k = 0; k < nsteps; k++) {
         double tk = cfg->start + (double)k * cfg->step;
         double tk1 = (k + 1 == nsteps) ? cfg->stop : cfg->start + (double)(k + 1) * cfg->step;
+        if (cfg->interrupt != NULL && *cfg->interrupt != 0) {
+            fcm_seterr(err, errlen, "interrupted at t=%.9g of %.9g s", tk, cfg->stop);
+            goto free_instance;
+        }
         if (ctl != NULL) {
             int stop = 0;
             for (size_t j = 0; j < ctl->n_inputs; j++) ctl_values[j] = NAN;
@@ -493,25 +498,31 @@ free_buffers:
     return rc;
 }
 
-int fcm_series_write_csv(const fcm_series *s, const char *path, char *err, size_t errlen)
+int fcm_series_write_csv(const fcm_series *s, const char *path,
+                         const volatile sig_atomic_t *interrupt, char *err, size_t errlen)
 {
-    FILE *f = fopen(path, "w");
-    if (f == NULL) {
-        fcm_seterr(err, errlen, "cannot create '%s': %s", path, strerror(errno));
-        return -1;
-    }
+    fcm_outfile o;
+    if (fcm_outfile_open(&o, path, err, errlen) != 0) return -1;
+    FILE *f = o.f;
     fputs("time", f);
     for (size_t c = 0; c < s->n_cols; c++) fprintf(f, ",%s", s->cols[c]->name);
     fputc('\n', f);
-    for (size_t r = 0; r < s->n_rows; r++) {
+    for (size_t r = 0; r < s->n_rows && !fcm_outfile_failed(&o); r++) {
+        if (interrupt != NULL && *interrupt != 0) {
+            fcm_outfile_discard(&o);
+            fcm_seterr(err, errlen, "interrupted while writing '%s' (row %zu of %zu): its "
+                       "temporary file removed, '%s' left as it was", path, r, s->n_rows, path);
+            return -1;
+        }
         fprintf(f, "%.17g", s->time[r]);
         for (size_t c = 0; c < s->n_cols; c++) fprintf(f, ",%.17g", s->data[c * s->cap_rows + r]);
         fputc('\n', f);
     }
-    int bad = ferror(f);
-    if (fclose(f) != 0 || bad) {
-        fcm_seterr(err, errlen, "cannot write '%s': %s", path, strerror(errno));
+    if (interrupt != NULL && *interrupt != 0) { /* the last moment: before the rename */
+        fcm_outfile_discard(&o);
+        fcm_seterr(err, errlen, "interrupted while writing '%s': its temporary file removed, "
+                   "'%s' left as it was", path, path);
         return -1;
     }
-    return 0;
+    return fcm_outfile_commit(&o, err, errlen);
 }

@@ -6,6 +6,7 @@
 #ifndef FCM_SIM_H
 #define FCM_SIM_H
 
+#include <signal.h>
 #include <stddef.h>
 #include <stdio.h>
 
@@ -80,6 +81,10 @@ typedef struct {
      * output the FMU computes only when read (its forces, for one) then
      * costs nothing when it is not recorded. */
     const char *const *record;
+    /* NULL, or a flag read before each fmi2DoStep: nonzero stops the run
+     * there (fails it with "interrupted at t=..."); set by the master's
+     * handler of SIGINT and SIGTERM (foilcat.c) */
+    const volatile sig_atomic_t *interrupt;
 } fcm_run_config;
 
 /* Run one simulation. Returns 0, or -1 with a one-line reason naming the
@@ -94,8 +99,13 @@ void fcm_series_free(fcm_series *s);
 /* Column of output `name` (n_rows values), or NULL. */
 const double *fcm_series_column(const fcm_series *s, const char *name);
 
-/* CSV: header "time" and the output names, one row per communication point. */
-int fcm_series_write_csv(const fcm_series *s, const char *path, char *err, size_t errlen);
+/* CSV: header "time" and the output names, one row per communication point,
+ * written under a temporary name and renamed to `path` when complete
+ * (outfile.h): on a failure, or when `interrupt` (NULL or as in
+ * fcm_run_config, read between rows) becomes nonzero, nothing is left at
+ * `path` but what was there before. Returns 0, or -1 with a reason. */
+int fcm_series_write_csv(const fcm_series *s, const char *path,
+                         const volatile sig_atomic_t *interrupt, char *err, size_t errlen);
 
 #ifdef __cplusplus
 }
