@@ -11,10 +11,12 @@ foil studies' turning sweep (foilcat_analysis.studies).
 
 Run as its own ctest test (python.sweep), beside python.fmpy."""
 
+import contextlib
 import json
 import math
 import os
 import pathlib
+import shutil
 import signal
 import subprocess
 import sys
@@ -361,3 +363,187 @@ def test_examples_run(example, filters, n_cases, fmu_path, tmp_path):
     if example == "ride-height-study.toml":
         assert {x["maneuver"] for x in rows} == {"turning-circle", "zigzag"}
         assert {x["rudder"] for x in rows} == {"35.0", "20.0"}
+
+
+# ---------------------------------------------------------------------------
+# results that survive: --out checked first, the journal, --resume, the time
+# limit of a case, the workers lost (docs/sweeps.md#when-a-sweep-stops)
+
+# a case that would run for hours: RK4 at 1e-5 s, 5000 sub-steps per step
+# (within the work budget of a step), 20,000 steps
+SLOW = '[[cases]]\nspeed = 5.0\nstop_time = 1000.0\nset = { "solver" = 1, "solver.maxStep" = 1e-5 }\n'
+
+
+def straight_sweep(path, speeds, stop_time, extra=""):
+    path.write_text(f'[grid]\nmaneuver = "straight"\nstop_time = {stop_time!r}\n'
+                    f'[[cases]]\nspeed = {list(speeds)!r}\n' + extra)
+    return path
+
+
+def journal_rows(out):
+    j = pathlib.Path(f"{out}.journal")
+    if not j.exists():
+        return []
+    return [json.loads(x) for x in j.read_text().splitlines()
+            if x.strip().startswith('{"key"')]
+
+
+def start(args, log):
+    with open(log, "w") as f:
+        return subprocess.Popen(ANALYSIS + ["sweep"] + [str(a) for a in args], stdout=f,
+                                stderr=subprocess.STDOUT)
+
+
+def wait_rows(out, proc, n, log, timeout=120):
+    """Waits until the journal of `out` holds n rows."""
+    t0 = time.monotonic()
+    while len(journal_rows(out)) < n:
+        assert proc.poll() is None, f"the sweep ended early ({proc.returncode})\n{log.read_text()}"
+        assert time.monotonic() - t0 < timeout, f"no {n} rows in {timeout} s\n{log.read_text()}"
+        time.sleep(0.05)
+
+
+def finish(proc, log, timeout=90):
+    try:
+        return proc.wait(timeout=timeout)
+    except subprocess.TimeoutExpired:
+        proc.kill()
+        proc.wait()
+        pytest.fail(f"the sweep did not end within {timeout} s\n{log.read_text()}")
+
+
+@pytest.mark.parametrize("where", ["/dev/full", "folder", "read-only"])
+def test_unwritable_out_is_refused_before_any_case(where, fmu_path, tmp_path):
+    """/dev/full, a folder, a folder on a read-only file system (a tmpfs in a
+    private mount namespace, as root cannot be kept out of a folder by its
+    mode): status 3 and a message naming the file, before anything runs (the
+    scheduler given does not exist: trying it would be status 1; the case
+    would run for hours)."""
+    f = straight_sweep(tmp_path / "slow.toml", [5.0], 1000.0)
+    f.write_text(f.read_text().replace("[[cases]]\nspeed = [5.0]\n", SLOW))
+    args = [f, "--fmu", fmu_path, "--scheduler", "tcp://127.0.0.1:9"]
+    cmd = ANALYSIS + ["sweep"] + [str(a) for a in args]
+    if where == "/dev/full":
+        out, reason = "/dev/full", "not a regular file"
+    elif where == "folder":
+        out, reason = str(tmp_path), "it is a folder"
+    else:
+        probe = subprocess.run(["unshare", "-rm", "true"], capture_output=True, text=True) \
+            if shutil.which("unshare") else None
+        if probe is None or probe.returncode != 0:
+            pytest.skip("cannot make a private mount namespace (unshare -rm)")
+        ro = tmp_path / "ro"
+        ro.mkdir()
+        out, reason = str(ro / "table.csv"), "Read-only file system"
+        cmd = ["unshare", "-rm", "sh", "-c", 'mount -t tmpfs -o ro,size=64k t "$0" && exec "$@"',
+               str(ro)] + cmd
+    t0 = time.monotonic()
+    r = subprocess.run(cmd + ["--out", out], capture_output=True, text=True, timeout=60)
+    assert r.returncode == sw.EXIT_OUTPUT == 3, r.stderr
+    assert f"sweep: cannot write '{out}" in r.stderr and reason in r.stderr, r.stderr
+    assert "case 0" not in r.stderr and time.monotonic() - t0 < 30
+    assert not os.path.exists("/dev/full.journal")
+
+
+@pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM])
+def test_interrupted_sweep_keeps_its_rows_and_resumes(sig, fmu_path, tmp_path):
+    """SIGINT (Ctrl-C) or SIGTERM to the runner once two cases are in the
+    journal: status 130 / 143, the table holds exactly the rows of the
+    journal, and a message says how to go on. After SIGINT, the same command
+    without --resume is refused (the journal is there); with --resume it runs
+    only the other cases, and the first ones stay as they were."""
+    speeds = [4.0 + 0.25 * i for i in range(8)]
+    f = straight_sweep(tmp_path / "eight.toml", speeds, 20.0)
+    out, log = tmp_path / "eight.csv", tmp_path / "first.log"
+    args = [f, "--fmu", fmu_path, "--workers", 2, "--out", out, "--no-progress"]
+    proc = start(args, log)
+    wait_rows(out, proc, 2, log)
+    proc.send_signal(sig)
+    rc = finish(proc, log)
+    text = log.read_text()
+    assert rc == {signal.SIGINT: 130, signal.SIGTERM: 143}[sig], text
+    assert f"stopped by {sig.name}" in text and "--resume" in text, text
+    held = {r["row"]["case"]: r["row"] for r in journal_rows(out)}
+    assert 2 <= len(held) < 8, text
+    rows = {int(r["case"]): r for r in sw.read_table(out)}
+    assert sorted(rows) == sorted(held), text
+    assert all(rows[i]["status"] == "ok" and rows[i]["wall_time"] == repr(held[i]["wall_time"])
+               for i in held)
+    assert f"{len(held)} of 8 cases finished" in text, text
+    if sig != signal.SIGINT:
+        return
+    r = run(args, check=False)
+    assert r.returncode == 2 and f"{out}.journal exists" in r.stderr, r.stderr
+    r = run(args[:-1] + ["--resume"])  # with the progress lines, which name each case run
+    assert f"{len(held)} cases done, {8 - len(held)} to run" in r.stderr, r.stderr
+    ran = sorted(int(x.split(" case ")[1].split()[0]) for x in r.stderr.splitlines()
+                 if " case " in x)
+    assert ran == sorted(set(range(8)) - set(held)), r.stderr
+    final = {int(r["case"]): r for r in sw.read_table(out)}
+    assert sorted(final) == list(range(8)) and all(x["status"] == "ok" for x in final.values())
+    assert all(final[i] == rows[i] for i in held)
+    assert not pathlib.Path(f"{out}.journal").exists()
+
+
+def test_case_over_its_time_limit(fmu_path, tmp_path):
+    """A case that would run for hours, --case-timeout 4 s, one worker: the
+    case is `timeout`, its worker is restarted, and the next case (queued on
+    the same worker) runs."""
+    f = straight_sweep(tmp_path / "hang.toml", [4.0], 1.0)
+    f.write_text(f.read_text().replace("[[cases]]\nspeed = [4.0]\n", SLOW + "[[cases]]\nspeed = 4.0\n"))
+    out = tmp_path / "hang.csv"
+    t0 = time.monotonic()
+    r = run([f, "--fmu", fmu_path, "--workers", 1, "--case-timeout", 4, "--out", out,
+             "--no-progress"], timeout=120)
+    rows = {int(x["case"]): x for x in sw.read_table(out)}
+    assert rows[0]["status"] == "timeout" and "time limit of 4 s" in rows[0]["error"], rows
+    assert "worker restarted" in rows[0]["error"] and 4.0 <= float(rows[0]["wall_time"]) < 30
+    assert rows[1]["status"] == "ok", rows
+    assert "1 ok, 1 timeout" in r.stderr and time.monotonic() - t0 < 90
+
+
+def test_all_workers_lost(fmu_path, tmp_path):
+    """A scheduler started by hand without any worker: status 4 once the
+    grace time is over. Then with one worker (no nanny, so nothing restarts
+    it), killed (SIGKILL) once a case is in the journal: status 4, a message
+    saying so, the finished rows in the table and the journal kept for
+    --resume. (A LocalCluster's nanny restarts a killed worker: there a case
+    whose worker dies three times is `failed`.)"""
+    sched_file, slog, wlog = tmp_path / "scheduler.json", tmp_path / "s.log", tmp_path / "w.log"
+    with open(slog, "w") as so:
+        sched = subprocess.Popen([str(BIN / "dask"), "scheduler", "--host", "127.0.0.1",
+                                  "--port", "0", "--no-dashboard", "--scheduler-file",
+                                  str(sched_file)], cwd=tmp_path, stdout=so,
+                                 stderr=subprocess.STDOUT)
+    worker = None
+    try:
+        _wait_for(sched_file, sched, "dask scheduler")
+        address = json.loads(sched_file.read_text())["address"]
+        f = straight_sweep(tmp_path / "lost.toml", [4.0 + 0.25 * i for i in range(8)], 20.0)
+        out, log = tmp_path / "lost.csv", tmp_path / "lost.log"
+        args = [f, "--fmu", fmu_path, "--scheduler", address, "--worker-grace", 1, "--out", out,
+                "--no-progress"]
+        r = run(args, check=False, timeout=60)
+        assert r.returncode == sw.EXIT_WORKERS == 4, r.stderr
+        assert "every worker is gone: no worker left for 1 s" in r.stderr, r.stderr
+        assert "0 of 8 cases finished" in r.stderr and "--resume" in r.stderr, r.stderr
+        with open(wlog, "w") as wo:
+            worker = subprocess.Popen([str(BIN / "dask"), "worker", address, "--nthreads", "1",
+                                       "--no-nanny", "--no-dashboard", "--local-directory",
+                                       str(tmp_path / "worker-space")], cwd=tmp_path,
+                                      stdout=wo, stderr=subprocess.STDOUT)
+        proc = start(args + ["--resume"], log)
+        wait_rows(out, proc, 1, log)
+        worker.kill()
+        worker.wait()
+        rc = finish(proc, log)
+        text = log.read_text()
+        assert rc == 4 and "every worker is gone" in text, text
+        held = {r["row"]["case"] for r in journal_rows(out)}
+        assert 1 <= len(held) < 8 and {int(r["case"]) for r in sw.read_table(out)} == held
+        assert f"{len(held)} of 8 cases finished" in text, text
+    finally:
+        if worker is not None and worker.poll() is None:
+            worker.kill()
+            worker.wait()
+        _stop(sched, "dask scheduler", slog)

@@ -2,10 +2,12 @@
 `time` and the outputs, SI units), metrics JSON (NaN as null, like the
 master's --json) and tables as CSV."""
 
+import contextlib
 import csv
 import json
 import math
 import os
+import tempfile
 
 import numpy as np
 
@@ -35,6 +37,48 @@ def write_csv(series, path):
         for i in range(len(series["time"])):
             f.write(",".join(repr(float(c[i])) if math.isfinite(c[i]) else "nan" for c in cols)
                     + "\n")
+
+
+def sync_folder(path):
+    """fsync of the folder holding `path`, so that a rename there is on disk
+    (a no-op where folders cannot be opened, as on Windows)."""
+    try:
+        fd = os.open(os.path.dirname(os.path.abspath(path)) or ".", os.O_RDONLY)
+    except OSError:
+        return
+    try:
+        os.fsync(fd)
+    except OSError:
+        pass
+    finally:
+        os.close(fd)
+
+
+@contextlib.contextmanager
+def replaced(path, mode="w", **kw):
+    """A file to write `path` through: a temporary file in the same folder
+    (.NAME.XXXX.tmp), flushed, synced and renamed over `path` (os.replace)
+    when the block ends without an exception, removed otherwise; so that
+    `path` holds either its older content or the complete new one. A link
+    is written through (the link stays); the file gets the permissions of a
+    plain open (mkstemp's are 0600). Raises OSError."""
+    path = os.path.realpath(path)
+    folder, name = os.path.split(path)
+    fd, tmp = tempfile.mkstemp(prefix=f".{name}.", suffix=".tmp", dir=folder)
+    try:
+        umask = os.umask(0o22)
+        os.umask(umask)
+        os.chmod(tmp, 0o666 & ~umask)
+        with open(fd, mode, **kw) as f:
+            yield f
+            f.flush()
+            os.fsync(f.fileno())
+        os.replace(tmp, path)
+    except BaseException:
+        with contextlib.suppress(OSError):
+            os.unlink(tmp)
+        raise
+    sync_folder(path)
 
 
 def to_jsonable(v):

@@ -2,7 +2,8 @@
 
     .venv/bin/foilcat-analysis sweep SWEEP.toml [--out TABLE.csv] [--scheduler tcp://HOST:PORT]
         [--workers N] [--fmu PATH] [--ship-fmu] [--filter KEY=VALUE ...] [--limit N]
-        [--stop-time S] [--dry-run] [--no-progress]
+        [--stop-time S] [--resume] [--case-timeout S] [--worker-grace S] [--dry-run]
+        [--no-progress]
 
 SWEEP.toml (TOML, read with the standard library's tomllib) names the
 maneuver(s) and a grid of parameters; the runner makes the Cartesian product
@@ -36,11 +37,29 @@ with --scheduler the sweep goes to a running Dask scheduler (`dask scheduler`,
 --ship-fmu sends its bytes to the workers instead, which write it to their
 temporary folder once. The results are one table, one row per case: the
 parameters, `status` (ok, refused: the FMU did not accept the configuration,
-failed: the simulation stopped, e.g. fmi2Discard, or the worker died), `error`
+failed: the simulation stopped, e.g. fmi2Discard, or the worker died, timeout:
+no result within the case time limit), `error`
 (with the FMU's own last messages), `wall_time`, `fmu_warnings`, and every metric. CSV (NaN as "nan", empty when not applicable),
 Parquet for an --out ending in .parquet when pyarrow is installed. A progress
-bar goes to stderr. Exit status: 0 when the table is written, 1 when the
-cluster cannot be reached, 2 for a bad sweep file or command line.
+bar goes to stderr.
+
+Nothing finished is lost: --out is checked before the first case (a regular
+file or none, in a folder where its journal can be made), each finished case
+is appended to the journal OUT.journal at once (a JSON line, synced), and the
+table is written under a temporary name and renamed over OUT at the end, also
+after Ctrl-C or when the workers are lost (then with the rows finished so far,
+and the journal kept); `--resume` runs only the cases the journal does not
+hold. The journal is removed once the complete table is in place. A case runs
+at most --case-timeout seconds (default: the larger of 600 s and its stop
+time) from its start on a worker: then it is `timeout` in the table and its
+worker is restarted (through its nanny) so that it does not run on. No worker
+left for --worker-grace seconds (default 60) stops the sweep.
+
+Exit status (EXIT_*): 0 the complete table is written (cases that failed,
+were refused or timed out included: see `status`), 1 the cluster cannot be
+reached, 2 a bad sweep file or command line (also a journal without
+--resume, or of another FMU), 3 --out (or its journal) cannot be written, 4
+every worker is gone, 130 / 143 stopped by SIGINT (Ctrl-C) / SIGTERM.
 """
 
 import argparse
@@ -53,6 +72,7 @@ import json
 import math
 import os
 import pathlib
+import signal
 import sys
 import tempfile
 import time
@@ -60,6 +80,7 @@ import tomllib
 
 from . import fmpy_driver as drv
 from . import metrics as mv
+from .files import replaced, sync_folder
 from .paths import default_fmu
 
 NAN = float("nan")
@@ -86,11 +107,33 @@ METRICS = {
     "straight": ("speed_mean", "x_final", "y_final", "roll_mean", "pitch_mean", "heave_mean",
                  "thrust_mean"),
 }
-OK, REFUSED, FAILED = "ok", "refused", "failed"
+OK, REFUSED, FAILED, TIMEOUT = "ok", "refused", "failed", "timeout"
+EXIT_OK, EXIT_CLUSTER, EXIT_USAGE, EXIT_OUTPUT, EXIT_WORKERS = 0, 1, 2, 3, 4
+EXIT_SIGNAL = {signal.SIGINT: 130, signal.SIGTERM: 143}
+CASE_TIMEOUT_MIN = 600.0  # s, the least default time limit of a case (else its stop time)
+WORKER_GRACE = 60.0  # s without any worker before the sweep stops
+POLL = 0.5  # s between the runner's looks at the running cases and the workers
+JOURNAL = "foilcat-sweep-journal"  # the journal's first line: {JOURNAL: 1, ...}
 
 
 class SweepFileError(ValueError):
     """A sweep file that cannot be run; the message names the file and the key."""
+
+
+class OutputError(Exception):
+    """--out or its journal cannot be written; the message names the file."""
+
+
+class WorkersLost(Exception):
+    """No worker left for longer than the grace time."""
+
+
+class Stopped(KeyboardInterrupt):
+    """SIGTERM, handled as Ctrl-C is (SIGINT raises KeyboardInterrupt)."""
+
+    def __init__(self, signum):
+        super().__init__(signum)
+        self.signum = signum
 
 
 # ---------------------------------------------------------------------------
@@ -405,11 +448,27 @@ def _run_case(case, fmu_ref):
     return row
 
 
-def failed_row(case, message):
+def failed_row(case, message, status=FAILED, wall_time=NAN):
     row = {k: case[k] for k in ("case",) + PARAMS}
-    row.update(set=list(case["set"]), status=FAILED, error=message, wall_time=NAN,
+    row.update(set=list(case["set"]), status=status, error=message, wall_time=wall_time,
                fmu_warnings=None)
     return row
+
+
+def case_key(case):
+    """The hash of a case's parameters (its `case` number aside), which
+    matches a row of the journal to a case of the sweep."""
+    ident = json.dumps([case[k] for k in PARAMS] + [list(x) for x in case["set"]])
+    return hashlib.sha256(ident.encode()).hexdigest()
+
+
+def case_limit(case, case_timeout=None):
+    """The case's time limit, s: --case-timeout, else the larger of
+    CASE_TIMEOUT_MIN and its stop time (a case runs many times faster than
+    real time); None: no limit (--case-timeout 0)."""
+    if case_timeout is None:
+        return max(CASE_TIMEOUT_MIN, case["stop_time"])
+    return case_timeout if case_timeout > 0 else None
 
 
 # ---------------------------------------------------------------------------
@@ -449,7 +508,9 @@ def cell(v):
 
 def write_table(rows, out):
     """CSV (or Parquet for a .parquet path) of the rows, sorted by case;
-    `out` None: CSV on stdout."""
+    `out` None: CSV on stdout. A file is written under a temporary name in
+    its folder and renamed over `out` when complete (files.replaced); raises
+    OutputError."""
     rows = sorted(rows, key=lambda r: r["case"])
     cols = columns(rows)
     flats = [flat(r) for r in rows]
@@ -464,7 +525,11 @@ def write_table(rows, out):
         data = {c: [cell(f.get(c)) if c in ("error", "reversal_times") or
                     isinstance(f.get(c), (list, tuple)) else f.get(c) for f in flats]
                 for c in cols}
-        pq.write_table(pa.table(data), out)
+        try:
+            with replaced(out, "wb") as fh:
+                pq.write_table(pa.table(data), fh)
+        except OSError as e:
+            raise OutputError(f"cannot write '{out}': {e.strerror or e}") from None
         return
     buf = io.StringIO()
     w = csv.writer(buf, lineterminator="\n")
@@ -474,15 +539,132 @@ def write_table(rows, out):
     if out is None:
         sys.stdout.write(buf.getvalue())
     else:
-        pathlib.Path(out).parent.mkdir(parents=True, exist_ok=True)
-        with open(out, "w", newline="") as fh:
-            fh.write(buf.getvalue())
+        try:
+            with replaced(out, "w", newline="") as fh:
+                fh.write(buf.getvalue())
+        except OSError as e:
+            raise OutputError(f"cannot write '{out}': {e.strerror or e}") from None
 
 
 def read_table(path):
     """The rows of a CSV written by write_table: {column: text}."""
     with open(path, newline="") as f:
         return list(csv.DictReader(f))
+
+
+# ---------------------------------------------------------------------------
+# the journal: OUT.journal, a JSON line per finished case
+
+
+def journal_path(out):
+    return f"{os.path.realpath(out)}.journal"
+
+
+def check_out(out):
+    """--out can be a table: a regular file or none yet (a link is written
+    through), its folder made if missing. Raises OutputError."""
+    real = os.path.realpath(out)
+    if os.path.isdir(real):
+        raise OutputError(f"cannot write '{out}': it is a folder")
+    if os.path.exists(real) and not os.path.isfile(real):
+        raise OutputError(f"cannot write '{out}': not a regular file (the table is written "
+                          f"under a temporary name and renamed over it)")
+    try:
+        os.makedirs(os.path.dirname(real) or ".", exist_ok=True)
+    except OSError as e:
+        raise OutputError(f"cannot write '{out}': cannot make its folder: {e.strerror or e}") \
+            from None
+
+
+class Journal:
+    """The rows of the finished cases, one JSON line each ({"key":
+    case_key, "row": row}), appended, flushed and synced at once, after a
+    first line naming the sweep and the FMU's SHA-256. `open` checks before
+    the first case that it can write there (it writes a line); a truncated
+    last line (the runner killed while writing it) is ignored on reading."""
+
+    def __init__(self, out):
+        self.out, self.path, self.f = out, journal_path(out), None
+
+    def open(self, sweep_file, fmu_digest, resume):
+        """Creates the journal (or, with `resume`, continues it). Returns
+        {key: row} of the cases it holds. Raises OutputError (cannot write)
+        or SweepFileError (a journal without `resume`, or of another FMU)."""
+        check_out(self.out)
+        rows = {}
+        if os.path.lexists(self.path):
+            if not resume:
+                raise SweepFileError(f"{self.path} exists: an unfinished sweep to --out "
+                                     f"{self.out}; add --resume to run only the cases it does "
+                                     f"not hold, or remove it to start again")
+            rows = self._read(fmu_digest)
+        try:
+            fd = os.open(self.path, os.O_WRONLY | os.O_CREAT | os.O_APPEND
+                         | (0 if resume else os.O_EXCL), 0o666)
+            self.f = os.fdopen(fd, "a", encoding="utf-8")
+            head = {JOURNAL: 1, "sweep": str(sweep_file), "fmu_sha256": fmu_digest,
+                    "resumed" if resume else "started": time.strftime("%Y-%m-%dT%H:%M:%S%z")}
+            self._line(head)
+            sync_folder(self.path)
+        except OSError as e:
+            self.close()
+            raise OutputError(f"cannot write '{self.path}' (the journal of --out {self.out}): "
+                              f"{e.strerror or e}") from None
+        return rows
+
+    def _read(self, fmu_digest):
+        try:
+            with open(self.path, encoding="utf-8") as f:
+                lines = f.read().split("\n")
+        except (OSError, UnicodeDecodeError) as e:
+            raise SweepFileError(f"{self.path}: cannot read the journal: "
+                                 f"{getattr(e, 'strerror', None) or e}") from None
+        rows = {}
+        for i, text in enumerate(lines):
+            if not text.strip():
+                continue
+            try:
+                d = json.loads(text)
+            except ValueError:
+                if i == len(lines) - 1:  # a line cut short: its case runs again
+                    continue
+                raise SweepFileError(f"{self.path}:{i + 1}: not a line of a sweep journal") \
+                    from None
+            if not isinstance(d, dict):
+                raise SweepFileError(f"{self.path}:{i + 1}: not a line of a sweep journal")
+            if JOURNAL in d:
+                if d.get("fmu_sha256") != fmu_digest:
+                    raise SweepFileError(f"{self.path}: written with another FMU (SHA-256 "
+                                         f"{d.get('fmu_sha256')}, this one {fmu_digest}); "
+                                         f"remove it to start again")
+            elif "key" in d and isinstance(d.get("row"), dict):
+                rows[d["key"]] = d["row"]
+        return rows
+
+    def _line(self, d):
+        self.f.write(json.dumps(d, default=lambda o: o.tolist() if hasattr(o, "tolist")
+                                else str(o)) + "\n")
+        self.f.flush()
+        os.fsync(self.f.fileno())
+
+    def add(self, case, row):
+        try:
+            self._line({"key": case_key(case), "row": row})
+        except OSError as e:
+            raise OutputError(f"cannot write '{self.path}' (the journal of --out {self.out}): "
+                              f"{e.strerror or e}") from None
+
+    def close(self):
+        if self.f is not None:
+            with contextlib.suppress(OSError):
+                self.f.close()
+            self.f = None
+
+    def remove(self):
+        self.close()
+        with contextlib.suppress(FileNotFoundError):
+            os.unlink(self.path)
+        sync_folder(self.path)
 
 
 # ---------------------------------------------------------------------------
@@ -539,11 +721,22 @@ def _pickle_by_value():
                 pass
 
 
-def run_sweep(cases, fmu, scheduler=None, workers=None, ship_fmu=False, progress=True):
+def _executing(dask_worker):
+    """The keys of the tasks a worker is running (runs on the worker)."""
+    return [str(ts.key) for ts in dask_worker.state.executing]
+
+
+def run_sweep(cases, fmu, scheduler=None, workers=None, ship_fmu=False, progress=True,
+              on_row=None, case_timeout=None, worker_grace=WORKER_GRACE):
     """Runs the cases on Dask and returns their rows (in the order they
-    finished). scheduler None: a LocalCluster of `workers` processes
-    (default: the number of cores), one thread each."""
-    from distributed import Client, LocalCluster, as_completed
+    finished), calling on_row(case, row) as each finishes. scheduler None: a
+    LocalCluster of `workers` processes (default: the number of cores), one
+    thread each. A case past case_limit(case, case_timeout) from its start on
+    a worker is a `timeout` row: its future cancelled, its worker restarted.
+    Raises WorkersLost when no worker is left for `worker_grace` seconds,
+    KeyboardInterrupt (Stopped for SIGTERM) as it comes; the rows finished
+    until then have gone to on_row."""
+    from distributed import Client, LocalCluster, wait
 
     _pickle_by_value()
     cluster = None
@@ -563,14 +756,59 @@ def run_sweep(cases, fmu, scheduler=None, workers=None, ship_fmu=False, progress
         futures = {client.submit(run_case, c, ref, key=f"foilcat-case-{c['case']}-"
                                  f"{os.getpid()}-{time.time_ns()}", pure=False): c for c in cases}
         bar = Progress(len(cases), progress)
-        rows = []
-        for fut in as_completed(futures):
-            try:
-                row = fut.result()
-            except Exception as e:  # the worker died (KilledWorker) or similar
-                row = failed_row(futures[fut], f"{type(e).__name__}: {e}")
+        rows, pending = [], set(futures)
+        started, no_workers_since, last_look = {}, None, 0.0
+
+        def finish(fut, row):
+            pending.discard(fut)
             rows.append(row)
+            if on_row is not None:
+                on_row(futures[fut], row)
             bar.update(row)
+
+        while pending:
+            try:
+                done = wait(pending, timeout=POLL, return_when="FIRST_COMPLETED").done
+            except TimeoutError:
+                done = ()
+            for fut in done:
+                try:
+                    row = fut.result()
+                except Exception as e:  # the worker died (KilledWorker) or similar
+                    row = failed_row(futures[fut], f"{type(e).__name__}: {e}")
+                finish(fut, row)
+            now = time.monotonic()
+            if not pending or now - last_look < POLL:
+                continue
+            last_look = now
+            # the workers: none for longer than the grace time stops the sweep
+            if client.nthreads():
+                no_workers_since = None
+            elif no_workers_since is None:
+                no_workers_since = now
+            elif now - no_workers_since > worker_grace:
+                raise WorkersLost(f"no worker left for {worker_grace:g} s (--worker-grace)")
+            # the running cases: their start as first seen, their time limit
+            by_key = {f.key: f for f in pending}
+            running = client.run(_executing, on_error="return")
+            for address, keys in running.items():
+                for key in keys if isinstance(keys, list) else ():
+                    fut = by_key.get(key)
+                    if fut is None:
+                        continue
+                    t0 = started.setdefault(key, now)
+                    limit = case_limit(futures[fut], case_timeout)
+                    if limit is None or now - t0 <= limit:
+                        continue
+                    fut.cancel()
+                    restarted = client.restart_workers([address], timeout=60,
+                                                       raise_for_error=False)
+                    how = ("its worker restarted" if restarted.get(address) == "OK" else
+                           f"its worker {address} could not be restarted "
+                           f"({restarted.get(address)}: no nanny?) and may run on")
+                    finish(fut, failed_row(futures[fut], f"no result within the case's time "
+                                           f"limit of {limit:g} s (--case-timeout); {how}",
+                                           TIMEOUT, now - t0))
         return rows
     finally:
         client.close()
@@ -598,6 +836,15 @@ def main(argv=None):
     ap.add_argument("--limit", type=int, help="run only the first N cases (after --filter)")
     ap.add_argument("--stop-time", type=float,
                     help="override every case's stop time, s (quick checks)")
+    ap.add_argument("--resume", action="store_true",
+                    help="continue an unfinished sweep to --out: run only the cases its journal "
+                         "(OUT.journal) does not hold")
+    ap.add_argument("--case-timeout", type=float, metavar="S",
+                    help=f"a case's time limit on its worker, s; beyond it the case is "
+                         f"`timeout` (default: the larger of {CASE_TIMEOUT_MIN:g} s and its "
+                         f"stop time; 0: none)")
+    ap.add_argument("--worker-grace", type=float, metavar="S", default=WORKER_GRACE,
+                    help=f"stop when no worker is left for S seconds (default {WORKER_GRACE:g})")
     ap.add_argument("--dry-run", action="store_true",
                     help="list the cases and the C master's command of each; run nothing")
     ap.add_argument("--no-progress", action="store_true", help="no progress bar")
@@ -618,6 +865,13 @@ def main(argv=None):
         return fail(f"--workers {a.workers}: must be at least 1")
     if a.stop_time is not None and not (math.isfinite(a.stop_time) and a.stop_time > 0):
         return fail(f"--stop-time {a.stop_time}: must be positive")
+    if a.case_timeout is not None and not (math.isfinite(a.case_timeout) and a.case_timeout >= 0):
+        return fail(f"--case-timeout {a.case_timeout}: must be a number of seconds (0: none)")
+    if not (math.isfinite(a.worker_grace) and a.worker_grace >= 0):
+        return fail(f"--worker-grace {a.worker_grace}: must be a number of seconds")
+    if a.resume and a.out is None:
+        return fail("--resume: needs the --out of the sweep to continue (its journal is "
+                    "OUT.journal)")
     if a.out is not None and a.out.endswith(".parquet"):
         try:
             import pyarrow  # noqa: F401
@@ -653,20 +907,93 @@ def main(argv=None):
         for c in cases:
             print(f"{c['case']}\tfoilcat " + " ".join(master_args(c)))
         return 0
-    t0 = time.monotonic()
-    try:
-        rows = run_sweep(cases, sweep["fmu"], a.scheduler, a.workers, a.ship_fmu,
-                         not a.no_progress)
-    except OSError as e:  # no scheduler at that address
-        return fail(f"--scheduler {a.scheduler}: {e}", 1)
+    return _run(a, sweep, cases, fail)
 
-    wall = time.monotonic() - t0
-    write_table(rows, a.out)
+
+def _run(a, sweep, cases, fail):
+    """Runs the cases of the command line `a`: the journal first (--out
+    checked before any case), the table at the end, whatever ends the run."""
+    t0 = time.monotonic()
+    journal, rows = None, []
+    todo = list(cases)
+    if a.out is not None:
+        journal = Journal(a.out)
+        try:
+            digest = hashlib.sha256(pathlib.Path(sweep["fmu"]).read_bytes()).hexdigest()
+            held = journal.open(a.sweep, digest, a.resume)
+        except OutputError as e:
+            return fail(str(e), EXIT_OUTPUT)
+        except SweepFileError as e:
+            return fail(str(e), EXIT_USAGE)
+        except OSError as e:
+            return fail(f"{sweep['fmu']}: cannot read: {e.strerror or e}", EXIT_USAGE)
+        todo = []
+        for c in cases:
+            row = held.get(case_key(c))
+            if row is None:
+                todo.append(c)
+            else:
+                rows.append(dict(row, case=c["case"]))
+        if a.resume:
+            print(f"sweep: resumed from {journal.path}: {len(rows)} cases done, "
+                  f"{len(todo)} to run", file=sys.stderr)
+
+    def add(case, row):
+        if journal is not None:
+            journal.add(case, row)
+        rows.append(row)
+
+    def on_term(signum, frame):
+        raise Stopped(signum)
+
+    code, why = EXIT_OK, None
+    old_term = signal.signal(signal.SIGTERM, on_term)
+    try:
+        if todo:
+            run_sweep(todo, sweep["fmu"], a.scheduler, a.workers, a.ship_fmu,
+                      not a.no_progress, add, a.case_timeout, a.worker_grace)
+    except KeyboardInterrupt as e:
+        signum = e.signum if isinstance(e, Stopped) else signal.SIGINT
+        code, why = EXIT_SIGNAL[signum], f"stopped by {signal.Signals(signum).name}"
+    except WorkersLost as e:
+        code, why = EXIT_WORKERS, f"every worker is gone: {e}"
+    except OutputError as e:
+        code, why = EXIT_OUTPUT, str(e)
+    except OSError as e:  # no scheduler at that address
+        if journal is not None:
+            journal.close()
+            if not rows:
+                journal.remove()
+        return fail(f"--scheduler {a.scheduler}: {e}", EXIT_CLUSTER)
+    finally:
+        signal.signal(signal.SIGTERM, old_term)
+    # the table of what finished, complete or not; the journal kept until it is
+    try:
+        write_table(rows, a.out)
+    except OutputError as e:
+        if code == EXIT_OK:
+            code = EXIT_OUTPUT
+        print(f"sweep: {e}", file=sys.stderr)
+        where = None
+    else:
+        where = a.out
     counts = {}
     for r in rows:
         counts[r["status"]] = counts.get(r["status"], 0) + 1
-    print(f"sweep: {len(rows)} cases in {wall:.1f} s: "
-          + ", ".join(f"{n} {s}" for s, n in sorted(counts.items()))
-          + (f"; table {a.out}" if a.out else ""), file=sys.stderr)
-    return 0
-
+    summary = ", ".join(f"{n} {s}" for s, n in sorted(counts.items())) or "none finished"
+    if code == EXIT_OK:
+        if journal is not None:
+            journal.remove()
+        print(f"sweep: {len(rows)} cases in {time.monotonic() - t0:.1f} s: {summary}"
+              + (f"; table {a.out}" if a.out else ""), file=sys.stderr)
+        return EXIT_OK
+    if journal is not None:
+        journal.close()
+    print(f"sweep: {why}" if why else "sweep: the table is not complete", file=sys.stderr)
+    kept = (f"kept in {journal.path}" + (f" and the table {where}" if where else "")
+            if journal is not None else "on standard output")
+    again = (f"; the same command with --resume runs the other {len(cases) - len(rows)}"
+             if journal is not None else "")
+    print(f"sweep: {len(rows)} of {len(cases)} cases finished ({summary}), {kept}{again}",
+          file=sys.stderr)
+    return code
