@@ -6,10 +6,12 @@ PNG placed, the data files as links; and the page as headless Chromium draws
 it: every image loads and no section is empty, and the check fails on a
 broken image and on an empty section."""
 
+import html
 import html.parser
 import json
 import math
 import re
+import resource
 import shutil
 import subprocess
 
@@ -266,3 +268,63 @@ def test_report_in_a_browser(results, fmu_path):
                                  '<section id="provenance">'))
     broken, empty, _ = browser_check(page)
     assert broken == ["straight.png"] and empty == ["provenance", "nothing"]
+
+
+def test_inputs_left_out_are_named(results, fmu_path):
+    """A truncated JSON, a JSON that is no object, a time series and a study
+    table cut short: each left out, named with the reason on stderr and in
+    the section "Inputs left out" of both pages; the rest of the page is
+    there."""
+    (results / "turning-circle-C.json").write_text('{"rudder_deg": 35, "speed": 5.')
+    (results / "decay-heave.json").write_text("[1, 2]")
+    csv_b = results / "turning-circle-B.csv"
+    csv_b.write_text(csv_b.read_text()[:300])  # a row cut in the middle
+    zz = results / "studies" / "zigzag.csv"
+    zz.write_text(zz.read_text().rstrip("\n").rsplit(",", 4)[0] + "\n")
+    r = subprocess.run(ANALYSIS + ["report", str(results), "--fmu", fmu_path],
+                       capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stderr
+    assert "1 of its 2 rows left out (line 3" in r.stderr, r.stderr
+    expect = {"turning-circle-C.json": "not valid JSON, truncated?",
+              "decay-heave.json": "not a JSON object (a list)",
+              "turning-circle-B.csv": "left out of the overlay of the turning circles",
+              "studies/zigzag.csv": "1 of its 2 rows left out"}
+    page = (results / "report.html").read_text()
+    md = (results / "report.md").read_text()
+    for f, why in expect.items():
+        assert f"report: skipped {results / f}: {why}" in r.stderr, r.stderr
+        assert why in html.unescape(page) and why in md, why
+    assert "Inputs left out" in page and "Inputs left out" in md
+    assert "4 inputs left out" in r.stdout
+    # the rest is there: the other runs, the study's whole row
+    assert "turning-circle-A" in page and "first overshoot about 0.5 deg" in page
+
+
+def test_pages_written_together_or_not_at_all(results, fmu_path):
+    """The second report of a folder fails to write (a file size limit that
+    report.md fits in and report.html does not): status 3, a message naming
+    the file and the reason, no traceback, both older pages as they were
+    and no temporary file left; a folder where a page goes is refused the
+    same way."""
+    cmd = ANALYSIS + ["report", str(results), "--fmu", fmu_path]
+    assert subprocess.run(cmd, capture_output=True, timeout=300).returncode == 0
+    old = {n: (results / n).read_bytes() for n in ("report.md", "report.html")}
+    assert len(old["report.md"]) + 4096 < len(old["report.html"])
+    (results / "zigzag-10-10.json").unlink()  # the new pages would differ
+    limit = len(old["report.md"]) + 2048
+
+    def small_files():
+        resource.setrlimit(resource.RLIMIT_FSIZE, (limit, limit))
+
+    r = subprocess.run(cmd + ["--no-overlay"], capture_output=True, text=True, timeout=300,
+                       preexec_fn=small_files)
+    assert r.returncode == 3, r.stderr
+    assert f"report: cannot write '{results / 'report.html'}': File too large" in r.stderr
+    assert "Traceback" not in r.stderr, r.stderr
+    assert {n: (results / n).read_bytes() for n in old} == old
+    assert not [p.name for p in results.iterdir() if p.name.endswith(".tmp")]
+    (results / "report.md").unlink()
+    (results / "report.md").mkdir()
+    r = subprocess.run(cmd + ["--no-overlay"], capture_output=True, text=True, timeout=300)
+    assert r.returncode == 3 and "report.md': it is a folder" in r.stderr, r.stderr
+    assert (results / "report.html").read_bytes() == old["report.html"]

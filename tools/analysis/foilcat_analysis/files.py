@@ -54,6 +54,11 @@ def sync_folder(path):
         os.close(fd)
 
 
+def _close_quietly(f):
+    with contextlib.suppress(OSError):
+        f.close()
+
+
 @contextlib.contextmanager
 def replaced(path, mode="w", **kw):
     """A file to write `path` through: a temporary file in the same folder
@@ -62,23 +67,53 @@ def replaced(path, mode="w", **kw):
     `path` holds either its older content or the complete new one. A link
     is written through (the link stays); the file gets the permissions of a
     plain open (mkstemp's are 0600). Raises OSError."""
-    path = os.path.realpath(path)
-    folder, name = os.path.split(path)
-    fd, tmp = tempfile.mkstemp(prefix=f".{name}.", suffix=".tmp", dir=folder)
-    try:
-        umask = os.umask(0o22)
-        os.umask(umask)
-        os.chmod(tmp, 0o666 & ~umask)
-        with open(fd, mode, **kw) as f:
-            yield f
-            f.flush()
-            os.fsync(f.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        with contextlib.suppress(OSError):
-            os.unlink(tmp)
-        raise
-    sync_folder(path)
+    with replaced_together([path], mode, **kw) as (f,):
+        yield f
+
+
+@contextlib.contextmanager
+def replaced_together(paths, mode="w", **kw):
+    """The files to write several `paths` through, as `replaced` does one:
+    all renamed only once every one is written and synced, none when the
+    block raises. Raises OSError, its `filename` the file's."""
+    umask = os.umask(0o22)
+    os.umask(umask)
+    with contextlib.ExitStack() as stack:
+        temps = []
+
+        def remove():
+            for tmp in temps:
+                with contextlib.suppress(OSError):
+                    os.unlink(tmp)
+        stack.callback(remove)
+        files = []
+        for path in paths:
+            path = os.path.realpath(path)
+            folder, name = os.path.split(path)
+            try:
+                fd, tmp = tempfile.mkstemp(prefix=f".{name}.", suffix=".tmp", dir=folder)
+            except OSError as e:
+                e.filename = path
+                raise
+            temps.append(tmp)
+            os.chmod(tmp, 0o666 & ~umask)
+            f = open(fd, mode, **kw)
+            stack.callback(_close_quietly, f)  # after a failure: its error is the one raised
+            files.append((path, f))
+        yield [f for _, f in files]
+        for path, f in files:
+            try:
+                f.flush()
+                os.fsync(f.fileno())
+            except OSError as e:
+                e.filename = path
+                raise
+        for (path, f), tmp in zip(files, temps):
+            f.close()
+            os.replace(tmp, path)
+        temps.clear()
+        for path, _ in files:
+            sync_folder(path)
 
 
 def to_jsonable(v):

@@ -32,7 +32,7 @@ import numpy as np  # noqa: E402
 
 from . import imo  # noqa: E402
 from . import metrics as mv  # noqa: E402
-from .files import load_metrics, read_csv  # noqa: E402
+from .files import load_metrics, read_csv, replaced  # noqa: E402
 
 # ---------------------------------------------------------------------------
 # the style
@@ -47,9 +47,15 @@ FN_LABEL = "Froude number Fn = U0 / sqrt(g L)"
 
 
 def save(fig, path):
-    """Writes the figure at the one resolution and closes it; returns path."""
-    fig.savefig(path, dpi=DPI, bbox_inches="tight")
-    plt.close(fig)
+    """Writes the figure at the one resolution and closes it; returns path.
+    Written under a temporary name and renamed (files.replaced): a failure
+    leaves an older plot there as it was."""
+    try:
+        with replaced(path, "wb") as f:
+            fig.savefig(f, format=os.path.splitext(str(path))[1][1:] or "png", dpi=DPI,
+                        bbox_inches="tight")
+    finally:
+        plt.close(fig)
     return path
 
 

@@ -25,13 +25,22 @@ data files by their paths relative to RESULTS) and RESULTS/report.md:
 
 Headers are words with units, values rounded to what they mean
 (foilcat_analysis.tables.METRICS). Missing files leave their section out
-with a note; the command fails only when RESULTS does not exist.
+with a note; a file that is there but cannot be used (unreadable, a
+truncated or invalid JSON, a CSV with rows cut short) is left out and named
+with the reason, on stderr and on the page ("Inputs left out"). Both pages
+(and the overlay plot) are written under temporary names in RESULTS and
+renamed when both are complete, so that a failure leaves the previous
+pages as they were. Exit status 0; 1 when RESULTS does not exist; 3 when
+the pages cannot be written (the message names the file and the reason).
 """
 
 import argparse
+import csv
 import datetime
 import html
+import json
 import math
+import os
 import pathlib
 import re
 import subprocess
@@ -40,7 +49,7 @@ import xml.etree.ElementTree as ET
 import zipfile
 
 from . import imo, plots
-from .files import load_json, num, read_csv, read_rows
+from .files import num, read_csv, replaced_together
 from .paths import ROOT, default_fmu
 from .tables import METRICS, cell, fmt, header, is_number_cell
 
@@ -319,6 +328,72 @@ def section_particulars(fmu):
 
 
 # ---------------------------------------------------------------------------
+# the inputs: what cannot be used is left out, and the page says why
+
+
+class Skipped(dict):
+    """{file, relative to the results folder: why it was left out}."""
+
+    def add(self, res, path, why):
+        self.setdefault(str(pathlib.Path(path).relative_to(res)), why)
+
+
+def load_json(res, path, skipped):
+    """The JSON object of a file; None when it is missing (its section says
+    so), or when it cannot be used: then `skipped` says why."""
+    try:
+        with open(path, encoding="utf-8") as f:
+            d = json.load(f)
+    except FileNotFoundError:
+        return None
+    except OSError as e:
+        skipped.add(res, path, f"cannot be read: {e.strerror or e}")
+        return None
+    except UnicodeDecodeError:
+        skipped.add(res, path, "not text (UTF-8)")
+        return None
+    except ValueError as e:
+        skipped.add(res, path, f"not valid JSON, truncated? ({e})")
+        return None
+    if not isinstance(d, dict):
+        skipped.add(res, path, f"not a JSON object (a {type(d).__name__})")
+        return None
+    return d
+
+
+def read_rows(res, path, skipped):
+    """The rows of a CSV table as dicts of text; None when it cannot be read
+    (`skipped` says why). Rows cut short (fewer fields than the header, as
+    in a truncated file) are left out, and `skipped` says so."""
+    try:
+        with open(path, newline="", encoding="utf-8") as f:
+            rows = list(csv.DictReader(f))
+    except OSError as e:
+        skipped.add(res, path, f"cannot be read: {e.strerror or e}")
+        return None
+    except (csv.Error, UnicodeDecodeError) as e:
+        skipped.add(res, path, f"not a CSV table ({e})")
+        return None
+    whole = [r for r in rows if None not in r.values() and None not in r]
+    if len(whole) < len(rows):
+        cut = [i + 2 for i, r in enumerate(rows) if r not in whole]
+        skipped.add(res, path, f"{len(rows) - len(whole)} of its {len(rows)} rows left out "
+                               f"(line {', '.join(map(str, cut[:5]))}"
+                               f"{' ...' if len(cut) > 5 else ''}: not as many fields as the "
+                               f"header, truncated?)")
+    return whole
+
+
+def section_skipped(skipped):
+    if not skipped:
+        return []
+    return [h(2, "Inputs left out", "inputs-left-out"),
+            para("Files of the results folder that are there but could not be used: the "
+                 "sections below go without them."),
+            Table(["file", "why"], [[f, why] for f, why in sorted(skipped.items())])]
+
+
+# ---------------------------------------------------------------------------
 # the runs of the main job
 
 
@@ -346,11 +421,11 @@ def _rest_height(csv_path):
         return NAN
 
 
-def section_basic(res, placed):
+def section_basic(res, placed, skipped):
     blocks = [h(2, "Straight run and free decays")]
     found = 0
     for name, title, what in BASIC:
-        m = load_json(res / f"{name}.json")
+        m = load_json(res, res / f"{name}.json", skipped)
         if m is None:
             continue
         found += 1
@@ -371,10 +446,10 @@ def section_basic(res, placed):
     return blocks
 
 
-def _maneuver_runs(res):
+def _maneuver_runs(res, skipped):
     turns, zigzags = [], []
     for path in sorted(res.glob("*.json")):
-        m = load_json(path)
+        m = load_json(res, path, skipped)
         if m is None or "rudder_deg" not in m:
             continue
         item = (path.stem, m, path.with_suffix(".csv"))
@@ -389,8 +464,8 @@ ZIGZAG_COLUMNS = ["froude_number", "speed", "first_overshoot", "second_overshoot
                   "initial_turning_time", "time_to_check_yaw", "period"]
 
 
-def section_maneuvers(res, placed, overlay=True):
-    turns, zigzags = _maneuver_runs(res)
+def section_maneuvers(res, placed, skipped, overlay=True):
+    turns, zigzags = _maneuver_runs(res, skipped)
     blocks = [h(2, "Maneuvers"),
               para("Turning circles and zigzags through the C master, bare hull, the thrust of "
                    "the approach held from the execute (docs/maneuvers.md). The IMO MSC.137(76) "
@@ -417,8 +492,12 @@ def section_maneuvers(res, placed, overlay=True):
             for name, m, path in turns:
                 try:
                     runs.append((f"Fn {num(m.get('froude_number')):.2f}", read_csv(str(path)), m))
-                except (OSError, ValueError):
+                except FileNotFoundError:
                     continue
+                except (OSError, ValueError, csv.Error, UnicodeDecodeError) as e:
+                    why = e.strerror if isinstance(e, OSError) else e
+                    skipped.add(res, path, f"left out of the overlay of the turning circles: "
+                                           f"cannot be read as a time series ({why})")
             plots.turning_overlay(runs, res / OVERLAY)
         if (res / OVERLAY).is_file():
             blocks.append(image(OVERLAY, "trajectories of G from the execute, in boat lengths, "
@@ -611,7 +690,7 @@ def findings(study, rows, data):
     return out
 
 
-def section_studies(res, placed):
+def section_studies(res, placed, skipped):
     sdir = res / "studies"
     blocks = [h(2, "Foil studies"),
               para("The paper's studies through the C master (foilcat_analysis.studies; "
@@ -620,7 +699,7 @@ def section_studies(res, placed):
                    "are set beside these results below each study.")]
     if not sdir.is_dir():
         return blocks + [para("(no studies/ folder)")]
-    data = {p.stem: read_rows(p) for p in sdir.glob("*.csv")}
+    data = {p.stem: read_rows(res, p, skipped) for p in sorted(sdir.glob("*.csv"))}
     for study, title, columns, pngs in STUDIES:
         rows = data.get(study)
         if rows is None:
@@ -675,13 +754,33 @@ def section_files(res):
             links(files, "Files:")]
 
 
-def build(res, fmu, overlay=True):
-    """The page's blocks and the plots placed."""
+def build(res, fmu, overlay=True, skipped=None):
+    """The page's blocks and the plots placed; the inputs left out go to
+    `skipped` (a Skipped) and to a section after the provenance."""
     placed = set()
-    blocks = (section_provenance(res, fmu) + section_particulars(fmu) + section_basic(res, placed)
-              + section_maneuvers(res, placed, overlay) + section_studies(res, placed))
-    blocks += section_other(res, placed) + section_files(res)
-    return blocks, placed
+    skipped = Skipped() if skipped is None else skipped
+    body = (section_particulars(fmu) + section_basic(res, placed, skipped)
+            + section_maneuvers(res, placed, skipped, overlay)
+            + section_studies(res, placed, skipped))
+    body += section_other(res, placed) + section_files(res)
+    return section_provenance(res, fmu) + section_skipped(skipped) + body, placed
+
+
+def write_pages(res, pages):
+    """Writes {name: text} into `res`, all renamed only once every one is
+    complete (files.replaced_together); raises OSError with the file's name
+    in `filename`, leaving the older pages as they were."""
+    for name in pages:
+        if os.path.isdir(res / name):
+            raise IsADirectoryError(21, "it is a folder", str(res / name))
+    with replaced_together([res / n for n in pages], "w", encoding="utf-8") as files:
+        for f, (name, text) in zip(files, pages.items()):
+            try:
+                f.write(text)
+                f.flush()
+            except OSError as e:
+                e.filename = str(res / name)
+                raise
 
 
 def main(argv=None):
@@ -696,9 +795,24 @@ def main(argv=None):
     if not res.is_dir():
         print(f"report: no results folder {res} (run tools/main.sh)", file=sys.stderr)
         return 1
-    blocks, placed = build(res, a.fmu or default_fmu(), overlay=not a.no_overlay)
+    skipped = Skipped()
+    try:
+        blocks, placed = build(res, a.fmu or default_fmu(), overlay=not a.no_overlay,
+                               skipped=skipped)
+    except OSError as e:  # the overlay plot
+        print(f"report: cannot write '{e.filename}': {e.strerror or e} (the previous pages "
+              f"left as they were)", file=sys.stderr)
+        return 3
+    for f, why in sorted(skipped.items()):
+        print(f"report: skipped {res / f}: {why}", file=sys.stderr)
     title = "foilcat results"
-    (res / "report.md").write_text(render_md(blocks, title) + "\n")
-    (res / "report.html").write_text(render_html(blocks, title))
-    print(f"report: {res / 'report.html'} and report.md: {len(placed)} plots")
+    try:
+        write_pages(res, {"report.md": render_md(blocks, title) + "\n",
+                          "report.html": render_html(blocks, title)})
+    except OSError as e:
+        print(f"report: cannot write '{e.filename}': {e.strerror or e} (report.html and "
+              f"report.md left as they were)", file=sys.stderr)
+        return 3
+    print(f"report: {res / 'report.html'} and report.md: {len(placed)} plots"
+          + (f", {len(skipped)} inputs left out" if skipped else ""))
     return 0
