@@ -7,7 +7,11 @@ scheduler and a worker started by hand (`dask scheduler`, `dask worker` on
 with its status and error, the others run; (iv) a bad sweep file gives an
 error naming the file and the key; (v) the two examples run (reduced: a few
 cases, a shorter stop time), and the turning example is the case list of the
-foil studies' turning sweep (foilcat_analysis.studies).
+foil studies' turning sweep (foilcat_analysis.studies); (vi) nothing
+finished is lost: an --out that cannot be written is refused before any
+case, an interrupted sweep keeps its rows and resumes, a case over its time
+limit is `timeout`, and the loss of every worker stops the sweep with its
+own status.
 
 Run as its own ctest test (python.sweep), beside python.fmpy."""
 
@@ -445,7 +449,7 @@ def test_unwritable_out_is_refused_before_any_case(where, fmu_path, tmp_path):
     assert not os.path.exists("/dev/full.journal")
 
 
-@pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM])
+@pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM], ids=["SIGINT", "SIGTERM"])
 def test_interrupted_sweep_keeps_its_rows_and_resumes(sig, fmu_path, tmp_path):
     """SIGINT (Ctrl-C) or SIGTERM to the runner once two cases are in the
     journal: status 130 / 143, the table holds exactly the rows of the
@@ -453,7 +457,7 @@ def test_interrupted_sweep_keeps_its_rows_and_resumes(sig, fmu_path, tmp_path):
     without --resume is refused (the journal is there); with --resume it runs
     only the other cases, and the first ones stay as they were."""
     speeds = [4.0 + 0.25 * i for i in range(8)]
-    f = straight_sweep(tmp_path / "eight.toml", speeds, 20.0)
+    f = straight_sweep(tmp_path / "eight.toml", speeds, 200.0)  # about half a second each
     out, log = tmp_path / "eight.csv", tmp_path / "first.log"
     args = [f, "--fmu", fmu_path, "--workers", 2, "--out", out, "--no-progress"]
     proc = start(args, log)
@@ -483,6 +487,37 @@ def test_interrupted_sweep_keeps_its_rows_and_resumes(sig, fmu_path, tmp_path):
     assert sorted(final) == list(range(8)) and all(x["status"] == "ok" for x in final.values())
     assert all(final[i] == rows[i] for i in held)
     assert not pathlib.Path(f"{out}.journal").exists()
+
+
+def test_journal_read_back(tmp_path):
+    """The journal in itself: its rows read back as written (NaN, lists,
+    booleans), a last line cut short ignored (its case runs again), a line
+    in the middle that is not JSON, another FMU's journal and a journal
+    without --resume refused, naming the file."""
+    out = str(tmp_path / "t.csv")
+    cases = [sw.make_case(dict(maneuver="zigzag", speed=v), [("foil.controller", True)])
+             for v in (5.0, 6.0)]
+    j = sw.Journal(out)
+    assert j.open("x.toml", "aa", resume=False) == {}
+    row = dict(case=0, status="ok", error="", advance=math.nan, reversal_times=[1.5, 3.0],
+               set=[["foil.controller", True]])
+    j.add(cases[0], row)
+    j.close()
+    with open(f"{out}.journal", "a") as f:
+        f.write('{"key": "' + sw.case_key(cases[1]) + '", "row": {"case"')
+    held = sw.Journal(out).open("x.toml", "aa", resume=True)
+    assert list(held) == [sw.case_key(cases[0])]
+    back = held[sw.case_key(cases[0])]
+    assert math.isnan(back.pop("advance"))
+    assert back == {k: v for k, v in row.items() if k != "advance"}
+    with pytest.raises(sw.SweepFileError, match="exists: an unfinished sweep"):
+        sw.Journal(out).open("x.toml", "aa", resume=False)
+    with pytest.raises(sw.SweepFileError, match="written with another FMU"):
+        sw.Journal(out).open("x.toml", "bb", resume=True)
+    text = pathlib.Path(f"{out}.journal").read_text().splitlines()
+    pathlib.Path(f"{out}.journal").write_text("\n".join(text[:1] + ["{oops"] + text[1:]) + "\n")
+    with pytest.raises(sw.SweepFileError, match=r"t\.csv\.journal:2: not a line of a sweep journal"):
+        sw.Journal(out).open("x.toml", "aa", resume=True)
 
 
 def test_case_over_its_time_limit(fmu_path, tmp_path):
@@ -519,7 +554,7 @@ def test_all_workers_lost(fmu_path, tmp_path):
     try:
         _wait_for(sched_file, sched, "dask scheduler")
         address = json.loads(sched_file.read_text())["address"]
-        f = straight_sweep(tmp_path / "lost.toml", [4.0 + 0.25 * i for i in range(8)], 20.0)
+        f = straight_sweep(tmp_path / "lost.toml", [4.0 + 0.25 * i for i in range(8)], 200.0)
         out, log = tmp_path / "lost.csv", tmp_path / "lost.log"
         args = [f, "--fmu", fmu_path, "--scheduler", address, "--worker-grace", 1, "--out", out,
                 "--no-progress"]

@@ -721,6 +721,13 @@ def _pickle_by_value():
                 pass
 
 
+def _ignore_sigint():
+    """On a worker of the local cluster (in its main thread, where its event
+    loop runs): Ctrl-C on a terminal reaches the whole process group, and
+    the runner stops the cluster itself."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+
 def _executing(dask_worker):
     """The keys of the tasks a worker is running (runs on the worker)."""
     return [str(ts.key) for ts in dask_worker.state.executing]
@@ -744,6 +751,7 @@ def run_sweep(cases, fmu, scheduler=None, workers=None, ship_fmu=False, progress
         cluster = LocalCluster(n_workers=workers or os.cpu_count() or 1, threads_per_worker=1,
                                processes=True, dashboard_address=":0")
         client = Client(cluster)
+        client.run(_ignore_sigint, on_error="ignore")
     else:
         client = Client(scheduler, timeout="20s")
     try:
@@ -803,6 +811,8 @@ def run_sweep(cases, fmu, scheduler=None, workers=None, ship_fmu=False, progress
                     fut.cancel()
                     restarted = client.restart_workers([address], timeout=60,
                                                        raise_for_error=False)
+                    if cluster is not None:
+                        client.run(_ignore_sigint, on_error="ignore")
                     how = ("its worker restarted" if restarted.get(address) == "OK" else
                            f"its worker {address} could not be restarted "
                            f"({restarted.get(address)}: no nanny?) and may run on")
