@@ -15,7 +15,6 @@ own status.
 
 Run as its own ctest test (python.sweep), beside python.fmpy."""
 
-import contextlib
 import json
 import math
 import os
@@ -561,7 +560,8 @@ def test_all_workers_lost(fmu_path, tmp_path):
         r = run(args, check=False, timeout=60)
         assert r.returncode == sw.EXIT_WORKERS == 4, r.stderr
         assert "every worker is gone: no worker left for 1 s" in r.stderr, r.stderr
-        assert "0 of 8 cases finished" in r.stderr and "--resume" in r.stderr, r.stderr
+        assert f"no case finished; {out} left as it was" in r.stderr, r.stderr
+        assert not out.exists() and not pathlib.Path(f"{out}.journal").exists()
         with open(wlog, "w") as wo:
             worker = subprocess.Popen([str(BIN / "dask"), "worker", address, "--nthreads", "1",
                                        "--no-nanny", "--no-dashboard", "--local-directory",

@@ -969,15 +969,31 @@ def _run(a, sweep, cases, fail):
         code, why = EXIT_WORKERS, f"every worker is gone: {e}"
     except OutputError as e:
         code, why = EXIT_OUTPUT, str(e)
-    except OSError as e:  # no scheduler at that address
-        if journal is not None:
-            journal.close()
-            if not rows:
-                journal.remove()
-        return fail(f"--scheduler {a.scheduler}: {e}", EXIT_CLUSTER)
+    except OSError as e:  # no scheduler at that address, or it went away
+        code, why = EXIT_CLUSTER, (f"--scheduler {a.scheduler}: {e}" if a.scheduler else
+                                   f"the local cluster: {e}")
     finally:
         signal.signal(signal.SIGTERM, old_term)
-    # the table of what finished, complete or not; the journal kept until it is
+    # what finished is written, whatever ended the run; a signal now would
+    # only cut the writing short
+    old = {sig: signal.signal(sig, signal.SIG_IGN) for sig in EXIT_SIGNAL}
+    try:
+        return _keep(a, journal, rows, len(cases), code, why, t0)
+    finally:
+        for sig, handler in old.items():
+            signal.signal(sig, handler)
+
+
+def _keep(a, journal, rows, n_cases, code, why, t0):
+    """Writes the table of the finished rows and says what ended the run;
+    returns the exit status."""
+    if code != EXIT_OK and not rows:  # nothing to keep: --out left as it was
+        if journal is not None:
+            journal.remove()
+        print(f"sweep: {why}", file=sys.stderr)
+        print("sweep: no case finished" + (f"; {a.out} left as it was" if a.out else ""),
+              file=sys.stderr)
+        return code
     try:
         write_table(rows, a.out)
     except OutputError as e:
@@ -990,7 +1006,7 @@ def _run(a, sweep, cases, fail):
     counts = {}
     for r in rows:
         counts[r["status"]] = counts.get(r["status"], 0) + 1
-    summary = ", ".join(f"{n} {s}" for s, n in sorted(counts.items())) or "none finished"
+    summary = ", ".join(f"{n} {s}" for s, n in sorted(counts.items()))
     if code == EXIT_OK:
         if journal is not None:
             journal.remove()
@@ -999,11 +1015,12 @@ def _run(a, sweep, cases, fail):
         return EXIT_OK
     if journal is not None:
         journal.close()
-    print(f"sweep: {why}" if why else "sweep: the table is not complete", file=sys.stderr)
+    if why:
+        print(f"sweep: {why}", file=sys.stderr)
     kept = (f"kept in {journal.path}" + (f" and the table {where}" if where else "")
             if journal is not None else "on standard output")
-    again = (f"; the same command with --resume runs the other {len(cases) - len(rows)}"
+    again = (f"; the same command with --resume runs the other {n_cases - len(rows)}"
              if journal is not None else "")
-    print(f"sweep: {len(rows)} of {len(cases)} cases finished ({summary}), {kept}{again}",
+    print(f"sweep: {len(rows)} of {n_cases} cases finished ({summary}), {kept}{again}",
           file=sys.stderr)
     return code
