@@ -105,9 +105,10 @@ def test_complete_run_replaces_the_file(master_path, lag_fmu, work):
     assert stat.S_IMODE(final.stat().st_mode) == 0o666 & ~umask
 
 
-@pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM], ids=["SIGINT", "SIGTERM"])
-@pytest.mark.parametrize("depth", DEPTHS)
-def test_signal_while_writing(sig, depth, master_path, lag_fmu, work):
+def stop_while_writing(master_path, lag_fmu, work, depth, stop):
+    """The Lag run to NAME (an older file there), stop(process) once its
+    temporary file has `depth` bytes; returns (process, its stderr, the
+    temporary file, NAME)."""
     out, tmp, env = work
     final = out / "series.csv"
     final.write_bytes(OLD)
@@ -115,10 +116,19 @@ def test_signal_while_writing(sig, depth, master_path, lag_fmu, work):
                          stderr=subprocess.PIPE, text=True, env=env)
     try:
         partial = wait_for_temporary(p, out, final.name, depth)
-        p.send_signal(sig)
+        stop(p)
         _, err = p.communicate(timeout=60)
     finally:
         p.kill()
+    return p, err, partial, final
+
+
+@pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM], ids=["SIGINT", "SIGTERM"])
+@pytest.mark.parametrize("depth", DEPTHS)
+def test_signal_while_writing(sig, depth, master_path, lag_fmu, work):
+    out, tmp, env = work
+    p, err, partial, final = stop_while_writing(master_path, lag_fmu, work, depth,
+                                                lambda p: p.send_signal(sig))
     name = signal.Signals(sig).name
     assert p.returncode == 128 + sig, err
     assert f"foilcat: stopped by {name}: interrupted while writing '{final}'" in err, err
@@ -160,16 +170,8 @@ def test_sigkill_while_writing(depth, master_path, lag_fmu, work):
     """SIGKILL cannot be caught: the temporary file stays, NAME does not
     change."""
     out, tmp, env = work
-    final = out / "series.csv"
-    final.write_bytes(OLD)
-    p = subprocess.Popen(lag_run(master_path, lag_fmu, final), stdout=subprocess.DEVNULL,
-                         stderr=subprocess.PIPE, text=True, env=env)
-    try:
-        partial = wait_for_temporary(p, out, final.name, depth)
-        p.kill()
-        p.communicate(timeout=60)
-    finally:
-        p.kill()
+    p, _, partial, final = stop_while_writing(master_path, lag_fmu, work, depth,
+                                              lambda p: p.kill())
     assert p.returncode == -signal.SIGKILL
     assert final.read_bytes() == OLD
     assert others(out, final.name) == [partial.name]
