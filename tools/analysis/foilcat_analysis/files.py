@@ -140,17 +140,6 @@ def load_metrics(path_or_text):
     return {k: (NAN if v is None else v) for k, v in d.items()}
 
 
-def load_json(path):
-    """A JSON object from a file, or None when it is missing, unreadable or
-    not an object."""
-    try:
-        with open(path) as f:
-            d = json.load(f)
-    except (OSError, ValueError):
-        return None
-    return d if isinstance(d, dict) else None
-
-
 def read_rows(path):
     """The rows of a CSV table as dicts of text, or None when it is missing."""
     try:

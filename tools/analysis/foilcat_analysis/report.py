@@ -338,7 +338,7 @@ class Skipped(dict):
         self.setdefault(str(pathlib.Path(path).relative_to(res)), why)
 
 
-def load_json(res, path, skipped):
+def json_input(res, path, skipped):
     """The JSON object of a file; None when it is missing (its section says
     so), or when it cannot be used: then `skipped` says why."""
     try:
@@ -361,7 +361,7 @@ def load_json(res, path, skipped):
     return d
 
 
-def read_rows(res, path, skipped):
+def table_input(res, path, skipped):
     """The rows of a CSV table as dicts of text; None when it cannot be read
     (`skipped` says why). Rows cut short (fewer fields than the header, as
     in a truncated file) are left out, and `skipped` says so."""
@@ -425,7 +425,7 @@ def section_basic(res, placed, skipped):
     blocks = [h(2, "Straight run and free decays")]
     found = 0
     for name, title, what in BASIC:
-        m = load_json(res, res / f"{name}.json", skipped)
+        m = json_input(res, res / f"{name}.json", skipped)
         if m is None:
             continue
         found += 1
@@ -449,7 +449,7 @@ def section_basic(res, placed, skipped):
 def _maneuver_runs(res, skipped):
     turns, zigzags = [], []
     for path in sorted(res.glob("*.json")):
-        m = load_json(res, path, skipped)
+        m = json_input(res, path, skipped)
         if m is None or "rudder_deg" not in m:
             continue
         item = (path.stem, m, path.with_suffix(".csv"))
@@ -699,7 +699,7 @@ def section_studies(res, placed, skipped):
                    "are set beside these results below each study.")]
     if not sdir.is_dir():
         return blocks + [para("(no studies/ folder)")]
-    data = {p.stem: read_rows(res, p, skipped) for p in sorted(sdir.glob("*.csv"))}
+    data = {p.stem: table_input(res, p, skipped) for p in sorted(sdir.glob("*.csv"))}
     for study, title, columns, pngs in STUDIES:
         rows = data.get(study)
         if rows is None:
