@@ -2,10 +2,12 @@
 `time` and the outputs, SI units), metrics JSON (NaN as null, like the
 master's --json) and tables as CSV."""
 
+import contextlib
 import csv
 import json
 import math
 import os
+import tempfile
 
 import numpy as np
 
@@ -37,6 +39,83 @@ def write_csv(series, path):
                     + "\n")
 
 
+def sync_folder(path):
+    """fsync of the folder holding `path`, so that a rename there is on disk
+    (a no-op where folders cannot be opened, as on Windows)."""
+    try:
+        fd = os.open(os.path.dirname(os.path.abspath(path)) or ".", os.O_RDONLY)
+    except OSError:
+        return
+    try:
+        os.fsync(fd)
+    except OSError:
+        pass
+    finally:
+        os.close(fd)
+
+
+def _close_quietly(f):
+    with contextlib.suppress(OSError):
+        f.close()
+
+
+@contextlib.contextmanager
+def replaced(path, mode="w", **kw):
+    """A file to write `path` through: a temporary file in the same folder
+    (.NAME.XXXX.tmp), flushed, synced and renamed over `path` (os.replace)
+    when the block ends without an exception, removed otherwise; so that
+    `path` holds either its older content or the complete new one. A link
+    is written through (the link stays); the file gets the permissions of a
+    plain open (mkstemp's are 0600). Raises OSError."""
+    with replaced_together([path], mode, **kw) as (f,):
+        yield f
+
+
+@contextlib.contextmanager
+def replaced_together(paths, mode="w", **kw):
+    """The files to write several `paths` through, as `replaced` does one:
+    all renamed only once every one is written and synced, none when the
+    block raises. Raises OSError, its `filename` the file's."""
+    umask = os.umask(0o22)
+    os.umask(umask)
+    with contextlib.ExitStack() as stack:
+        temps = []
+
+        def remove():
+            for tmp in temps:
+                with contextlib.suppress(OSError):
+                    os.unlink(tmp)
+        stack.callback(remove)
+        files = []
+        for path in paths:
+            path = os.path.realpath(path)
+            folder, name = os.path.split(path)
+            try:
+                fd, tmp = tempfile.mkstemp(prefix=f".{name}.", suffix=".tmp", dir=folder)
+            except OSError as e:
+                e.filename = path
+                raise
+            temps.append(tmp)
+            os.chmod(tmp, 0o666 & ~umask)
+            f = open(fd, mode, **kw)
+            stack.callback(_close_quietly, f)  # after a failure: its error is the one raised
+            files.append((path, f))
+        yield [f for _, f in files]
+        for path, f in files:
+            try:
+                f.flush()
+                os.fsync(f.fileno())
+            except OSError as e:
+                e.filename = path
+                raise
+        for (path, f), tmp in zip(files, temps):
+            f.close()
+            os.replace(tmp, path)
+        temps.clear()
+        for path, _ in files:
+            sync_folder(path)
+
+
 def to_jsonable(v):
     """NaN and infinities become None (JSON null), like the master's JSON."""
     if isinstance(v, dict):
@@ -59,17 +138,6 @@ def load_metrics(path_or_text):
     else:
         d = json.loads(path_or_text)
     return {k: (NAN if v is None else v) for k, v in d.items()}
-
-
-def load_json(path):
-    """A JSON object from a file, or None when it is missing, unreadable or
-    not an object."""
-    try:
-        with open(path) as f:
-            d = json.load(f)
-    except (OSError, ValueError):
-        return None
-    return d if isinstance(d, dict) else None
 
 
 def read_rows(path):
