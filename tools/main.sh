@@ -6,19 +6,21 @@
 #
 #   tools/main.sh
 #
-# Steps (progress "main: [k/5] ...", "(k/n)" per run):
+# Steps (progress "main: [k/6] ...", "(k/n)" per run):
 #   1. tools/setup.sh;
 #   2. the straight run and the free decays in heave, roll and pitch;
 #   3. bare-hull turning circles (35 deg) at Fn 0.1-0.85 and a 20/20 zigzag
 #      at 15 kn, two runs at a time; the metrics table of 2 and 3 with the
 #      IMO markers (results/maneuvers.{csv,json});
-#   4. foilcat-analysis studies all (results/studies/);
-#   5. foilcat-analysis report.
+#   4. the velocity polar of the L-foils in 30 kn of true wind at TWA 60, 90,
+#      120, 150 deg (foilcat polar, results/polar.{json,csv});
+#   5. foilcat-analysis studies all (results/studies/);
+#   6. foilcat-analysis report.
 # Each run NAME leaves results/NAME.csv (time series), results/NAME.json
 # (metrics, as foilcat --json prints them) and results/NAME.png.
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-NSTEPS=5
+NSTEPS=6
 step() { echo "main: [$1/$NSTEPS] $2"; }
 step 1 "setup and build (tools/setup.sh)"
 "$ROOT/tools/setup.sh"
@@ -107,10 +109,20 @@ mapfile -t tc_csv < <(csvs turning-circle-)
 mapfile -t zz_csv < <(csvs zigzag-)
 [ "${#zz_csv[@]}" -eq 0 ] || "$ANALYSIS" plot-maneuvers zigzag "${zz_csv[@]}" || failed+=("zigzag-plots")
 
-step 4 "foil studies (foilcat-analysis studies all; [k/n] per study's runs)"
+step 4 "velocity polar (foilcat polar --foils L --tws 15.43 --twa 60,90,120,150)"
+rm -f "$RES"/polar.*
+if "$MASTER" polar --foils L --tws 15.43 --twa 60,90,120,150 --json --out "$RES/polar.csv" \
+    > "$RES/polar.json" 2> "$TMP/polar.err"; then
+  "$ANALYSIS" plot-polar "$RES/polar.json" --out "$RES/polar.png" || failed+=("polar-plot")
+else
+  echo "main: polar failed: $(tail -n 1 "$TMP/polar.err")" >&2
+  failed+=("polar")
+fi
+
+step 5 "foil studies (foilcat-analysis studies all; [k/n] per study's runs)"
 "$ANALYSIS" studies all --out "$RES/studies" --jobs 2 || failed+=("studies")
 
-step 5 "report page (foilcat-analysis report)"
+step 6 "report page (foilcat-analysis report)"
 "$ANALYSIS" report "$RES" || failed+=("report")
 
 echo "main: results in $RES; the report: $RES/report.html (and report.md)"

@@ -18,12 +18,14 @@ endif()
 
 # test_examples.py (the examples of examples/, examples/README.md, each by its
 # documented command) and test_sweep.py (the Dask sweep runner) are tests of
-# their own, python.examples and python.sweep, so that they run in parallel
+# their own, python.examples and python.sweep (and test_polar.py, the velocity
+# polar, python.polar), so that they run in parallel
 # with python.fmpy (ctest -j2); python.fmpy leaves them out.
 add_test(NAME python.fmpy
          COMMAND ${FC_PYTHON} -m pytest ${CMAKE_CURRENT_SOURCE_DIR} -q -p no:cacheprovider
                  --ignore=${CMAKE_CURRENT_SOURCE_DIR}/test_examples.py
                  --ignore=${CMAKE_CURRENT_SOURCE_DIR}/test_sweep.py
+                 --ignore=${CMAKE_CURRENT_SOURCE_DIR}/test_polar.py
                  --ignore=${CMAKE_CURRENT_SOURCE_DIR}/test_commands.py)
 # the README's and the docs' commands, verbatim, in a fresh clone
 # (test_commands.py): the README's (a plain CMake build and tools/main.sh)
@@ -40,7 +42,10 @@ add_test(NAME python.examples
 add_test(NAME python.sweep
          COMMAND ${FC_PYTHON} -m pytest ${CMAKE_CURRENT_SOURCE_DIR}/test_sweep.py -q
                  -p no:cacheprovider)
-set_tests_properties(python.fmpy python.examples python.sweep python.readme python.docs_commands PROPERTIES
+add_test(NAME python.polar
+         COMMAND ${FC_PYTHON} -m pytest ${CMAKE_CURRENT_SOURCE_DIR}/test_polar.py -q
+                 -p no:cacheprovider)
+set_tests_properties(python.fmpy python.examples python.sweep python.polar python.readme python.docs_commands PROPERTIES
   ENVIRONMENT "FOILCAT_FMU=${FC_FMU_PATH};FOILCAT_MASTER=${FC_MASTER_PATH};FOILCAT_LAG_FMU=${FC_LAG_FMU};PYTHONDONTWRITEBYTECODE=1;FOILCAT_PORTABLE=$<BOOL:${FC_PORTABLE}>;FOILCAT_WIN64=$<BOOL:${FC_WIN64}>;FOILCAT_BUILD_PATHS=${PROJECT_SOURCE_DIR}:${CMAKE_BINARY_DIR}"
   FIXTURES_REQUIRED fc_fmu_built
   TIMEOUT 600

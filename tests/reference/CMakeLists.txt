@@ -2,7 +2,7 @@
 # each group rerun and compared with its pinned metrics (ctest -L reference),
 # and the check that a 10 % change of any rudder, foil, hull or sail dimension
 # of resources/yacht.xml moves at least one of them.
-set(FC_REFERENCE_GROUPS basic maneuvers studies-turning studies-zigzag studies-trudder
+set(FC_REFERENCE_GROUPS basic maneuvers polar studies-turning studies-zigzag studies-trudder
     studies-sailing studies-seaway physics-resistance physics-strong-wind physics-zigzag physics-feather)
 foreach(g ${FC_REFERENCE_GROUPS})
   add_test(NAME reference.${g}

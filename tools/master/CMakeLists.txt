@@ -22,7 +22,7 @@ add_custom_command(
   VERBATIM)
 
 # foilcat: the C master (scenarios, CSV, metrics as table or JSON).
-add_executable(foilcat foilcat.c scenario.c straight.c decay.c maneuver.c waves.c run.c bench.c
+add_executable(foilcat foilcat.c scenario.c straight.c decay.c maneuver.c waves.c polar.c run.c bench.c
                imo.c ${FC_IMO_HEADER} sim.c report.c)
 target_include_directories(foilcat PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 target_compile_definitions(foilcat PRIVATE FC_DEFAULT_FMU="${FC_FMU_PATH}"

@@ -72,7 +72,7 @@ static int fcm_bench_one(fcm_context *ctx, const fcm_bench_case *bc, int solver,
     int rc = fcm_build_settings(&c, sc, err, errlen);
     c.record = fcm_state_outputs;
     if (rc == 0 && bc->own_run) {
-        fcm_report scratch = {NULL, 0, 0};
+        fcm_report scratch = {NULL, 0, 0, NULL, NULL, 0, 0};
         rc = sc->run(&c, &scratch, err, errlen);
         fcm_report_free(&scratch);
     } else if (rc == 0) {

@@ -56,6 +56,47 @@ static void fcm_usage(FILE *out)
             FC_DEFAULT_FMU);
 }
 
+/* Edit distance of two short names (insertions, deletions, substitutions). */
+static size_t fcm_distance(const char *a, const char *b)
+{
+    size_t la = strlen(a), lb = strlen(b);
+    if (la > 63 || lb > 63) return (size_t)-1;
+    size_t row[64];
+    for (size_t j = 0; j <= lb; j++) row[j] = j;
+    for (size_t i = 1; i <= la; i++) {
+        size_t diag = row[0];
+        row[0] = i;
+        for (size_t j = 1; j <= lb; j++) {
+            size_t up = row[j];
+            size_t best = diag + (a[i - 1] != b[j - 1]);
+            if (up + 1 < best) best = up + 1;
+            if (row[j - 1] + 1 < best) best = row[j - 1] + 1;
+            row[j] = best;
+            diag = up;
+        }
+    }
+    return row[lb];
+}
+
+/* "; did you mean 'NAME'?" for the scenario nearest to `name` (at most 3
+ * edits, or one that starts with it), or "". */
+static void fcm_suggest_scenario(const char *name, char *buf, size_t len)
+{
+    const char *best = NULL;
+    size_t best_d = 4;
+    for (size_t i = 0; i < fcm_n_scenarios; i++) {
+        const char *cand = fcm_scenarios[i].name;
+        size_t d = strncmp(cand, name, strlen(name)) == 0 && name[0] != '\0'
+                       ? 1 : fcm_distance(name, cand);
+        if (d < best_d) {
+            best_d = d;
+            best = cand;
+        }
+    }
+    if (best != NULL) snprintf(buf, len, "; did you mean '%s'?", best);
+    else if (len > 0) buf[0] = '\0';
+}
+
 /* Parse argv. Returns 0, 1 for --help, 2 for --version, or -1 with a reason. */
 static int fcm_parse_args(int argc, char **argv, fcm_options *o, const fcm_scenario **sc,
                           char *err, size_t errlen)
@@ -76,7 +117,10 @@ static int fcm_parse_args(int argc, char **argv, fcm_options *o, const fcm_scena
     o->scenario = argv[1];
     *sc = fcm_find_scenario(o->scenario);
     if (*sc == NULL) {
-        fcm_seterr(err, errlen, "unknown scenario '%s' (try foilcat --help)", o->scenario);
+        char hint[96];
+        fcm_suggest_scenario(o->scenario, hint, sizeof hint);
+        fcm_seterr(err, errlen, "unknown scenario '%s'%s (try foilcat --help)", o->scenario,
+                   hint);
         return -1;
     }
     for (int i = 2; i < argc; i++) {
@@ -201,7 +245,7 @@ int main(int argc, char **argv)
     const fcm_scenario *sc = NULL;
     fcm_fmu *fmu = NULL;
     fcm_assignments assign = {NULL, 0, 0};
-    fcm_report rep = {NULL, 0, 0};
+    fcm_report rep = {NULL, 0, 0, NULL, NULL, 0, 0};
     fcm_inputs inputs;
     memset(&inputs, 0, sizeof inputs);
 

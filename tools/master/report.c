@@ -21,14 +21,43 @@ int fcm_report_add(fcm_report *r, const char *group, const char *key, const char
     m->unit = unit ? unit : "";
     m->value = value;
     m->integer = integer;
+    m->text = NULL;
+    return 0;
+}
+
+const char *fcm_report_own(fcm_report *r, const char *s)
+{
+    if (r->n_owned == r->cap_owned) {
+        size_t cap = r->cap_owned ? 2 * r->cap_owned : 16;
+        char **owned = realloc(r->owned, cap * sizeof *owned);
+        if (owned == NULL) return NULL;
+        r->owned = owned;
+        r->cap_owned = cap;
+    }
+    size_t len = strlen(s);
+    char *copy = malloc(len + 1);
+    if (copy == NULL) return NULL;
+    memcpy(copy, s, len + 1);
+    r->owned[r->n_owned++] = copy;
+    return copy;
+}
+
+int fcm_report_add_text(fcm_report *r, const char *group, const char *key, const char *text)
+{
+    const char *copy = fcm_report_own(r, text);
+    if (copy == NULL || fcm_report_add(r, group, key, "", NAN, 0) != 0) return -1;
+    r->items[r->n - 1].text = copy;
     return 0;
 }
 
 void fcm_report_free(fcm_report *r)
 {
+    for (size_t i = r->n_owned; i-- > 0;) free(r->owned[i]);
+    free(r->owned);
     free(r->items);
     r->items = NULL;
-    r->n = r->cap = 0;
+    r->owned = NULL;
+    r->n = r->cap = r->n_owned = r->cap_owned = 0;
 }
 
 static void fcm_json_string(const char *s, FILE *out)
@@ -45,7 +74,9 @@ static void fcm_json_string(const char *s, FILE *out)
 
 static void fcm_json_value(const fcm_metric *m, FILE *out)
 {
-    if (!isfinite(m->value)) fputs("null", out);
+    if (m->text != NULL) fcm_json_string(m->text, out);
+    else if (m->integer == FCM_BOOLEAN_VALUE) fputs(m->value != 0.0 ? "true" : "false", out);
+    else if (!isfinite(m->value)) fputs("null", out);
     else if (m->integer) fprintf(out, "%.0f", m->value);
     else fprintf(out, "%.17g", m->value);
 }
@@ -56,8 +87,32 @@ static int fcm_same_group(const char *a, const char *b)
     return strcmp(a, b) == 0;
 }
 
+/* {"LIST": [{group's metrics}, ...]}: every group one object */
+static void fcm_report_json_list(const fcm_report *r, FILE *out)
+{
+    fputc('{', out);
+    fcm_json_string(r->list, out);
+    fputs(": [", out);
+    for (size_t i = 0; i < r->n;) {
+        const char *g = r->items[i].group;
+        fputs(i == 0 ? "{" : ", {", out);
+        for (size_t k = i; i < r->n && fcm_same_group(r->items[i].group, g); i++) {
+            if (i != k) fputs(", ", out);
+            fcm_json_string(r->items[i].key, out);
+            fputs(": ", out);
+            fcm_json_value(&r->items[i], out);
+        }
+        fputc('}', out);
+    }
+    fputs("]}\n", out);
+}
+
 void fcm_report_json(const fcm_report *r, FILE *out)
 {
+    if (r->list != NULL) {
+        fcm_report_json_list(r, out);
+        return;
+    }
     fputc('{', out);
     const char *open = NULL;
     int in_group = 0, first_top = 1, first_in = 1;
@@ -93,7 +148,9 @@ void fcm_report_json(const fcm_report *r, FILE *out)
 
 static void fcm_table_value(const fcm_metric *m, char *buf, size_t len)
 {
-    if (!isfinite(m->value)) snprintf(buf, len, "n/a");
+    if (m->text != NULL) snprintf(buf, len, "%s", m->text);
+    else if (m->integer == FCM_BOOLEAN_VALUE) snprintf(buf, len, "%s", m->value != 0.0 ? "yes" : "no");
+    else if (!isfinite(m->value)) snprintf(buf, len, "n/a");
     else if (m->integer) snprintf(buf, len, "%.0f", m->value);
     else snprintf(buf, len, "%.6g", m->value);
 }

@@ -160,6 +160,7 @@ static const char *const fcm_zigzag_options[] = {"--rudder", "--heading", "--app
 static const char *const fcm_run_options[] = {"--inputs", NULL};
 static const char *const fcm_waves_options[] = {"--wave-length", "--wave-height",
                                                 "--wave-direction", "--settle", NULL};
+static const char *const fcm_polar_options[] = {"--tws", "--twa", "--tack", "--window", NULL};
 
 const fcm_scenario fcm_scenarios[] = {
     {"straight", "straight run at constant speed (default 5 m/s, 60 s)", fcm_no_options, "",
@@ -191,6 +192,17 @@ const fcm_scenario fcm_scenarios[] = {
      "45: quartering, from the starboard quarter), --settle S (excluded from the metrics, "
      "default 30)",
      90.0, fcm_waves_prepare, fcm_waves_run},
+    {"polar",
+     "velocity polar: for each true wind speed and angle the yacht sails under its wing, "
+     "heading, ride-height and pitch controllers until steady (docs/polars.md)",
+     fcm_polar_options,
+     "--tws LIST (m/s) --twa LIST (deg, 0-180), comma-separated; --tack starboard|port "
+     "(default starboard: wind from starboard, crew on the starboard hull); --window S "
+     "(default 10: steady when over the last S s the ranges of speed < 1 %, heel < 0.5 deg, "
+     "ride height < 0.02 m, tried from 3 windows on); --stop-time S is the time limit of a "
+     "point (default 180); start at 0.667 TWS (--speed: a fixed start and wing set point); "
+     "--out FILE.csv: one row per point",
+     180.0, fcm_polar_prepare, fcm_polar_run},
     {"run",
      "inputs from a CSV file: linear between rows, a time repeated is a step, held after "
      "the last row; stop at the last row's time; FMU start values otherwise",

@@ -3,7 +3,7 @@
  * stop time, a `prepare` hook that adds its default settings (before
  * --foils, --speed and --set) and a `run` hook that simulates and fills the
  * report; each lives in a file of its own (straight.c, decay.c,
- * maneuver.c, waves.c, run.c, bench.c). Adding a scenario is adding its file
+ * maneuver.c, waves.c, polar.c, run.c, bench.c). Adding a scenario is adding its file
  * with the two hooks, its row and the file in CMakeLists.txt. */
 #ifndef FCM_SCENARIO_H
 #define FCM_SCENARIO_H
@@ -132,6 +132,8 @@ int fcm_zigzag_prepare(fcm_context *ctx, char *err, size_t errlen);
 int fcm_zigzag_run(fcm_context *ctx, fcm_report *rep, char *err, size_t errlen);
 int fcm_waves_prepare(fcm_context *ctx, char *err, size_t errlen);
 int fcm_waves_run(fcm_context *ctx, fcm_report *rep, char *err, size_t errlen);
+int fcm_polar_prepare(fcm_context *ctx, char *err, size_t errlen);
+int fcm_polar_run(fcm_context *ctx, fcm_report *rep, char *err, size_t errlen);
 int fcm_run_prepare(fcm_context *ctx, char *err, size_t errlen);
 int fcm_run_run(fcm_context *ctx, fcm_report *rep, char *err, size_t errlen);
 int fcm_bench_run(fcm_context *ctx, fcm_report *rep, char *err, size_t errlen);

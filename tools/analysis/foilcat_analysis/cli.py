@@ -20,6 +20,7 @@ COMMANDS = {
     "report": ("report", "main", False, "the report page of a results folder"),
     "reference": ("reference", "main", False, "check or regenerate the reference results"),
     "plot-maneuvers": ("plots", "main_maneuvers", False, "one PNG per maneuver CSV"),
+    "plot-polar": ("plots", "main_polar", False, "the velocity polar of foilcat polar --json"),
     "plot-timeseries": ("plots", "main_timeseries", False, "heave, roll, pitch and speed of CSVs"),
     "variables-table": ("variables_table", "main", False, "docs/variables.md from the FMU"),
 }

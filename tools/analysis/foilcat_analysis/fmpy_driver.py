@@ -138,7 +138,11 @@ def simulate(logic, fmu=None, speed=5.0, stop_time=None, step=STEP, foils=None, 
 
         t = 0.0
         row = record(t)
+        observe = getattr(logic, "observe", None)  # a logic that reads every output
+        names = [v.name for v in outs]
         for k in range(nsteps):
+            if observe is not None:
+                observe(t, row, names)
             cmd = logic.command_deg(k, t, row[i_yaw])
             if logic.done:
                 break
@@ -240,3 +244,136 @@ def configuration_constants(fmu=None, settings=()):
     s = simulate(StraightLogic(), fmu, 0.0, STEP, STEP, None,
                  [("propulsion.mode", "0")] + list(settings))
     return {k: float(s[v][-1]) if v in s else NAN for k, v in CONSTANTS.items()}
+
+
+# ---------------------------------------------------------------------------
+# the polar (tools/master/polar.c, docs/polars.md): the same set-up, the same
+# steady-state criterion, on the same communication grid
+
+POLAR_WINDOW = 10.0          # s, the window of the steady-state criterion
+POLAR_SETTLE_WINDOWS = 3     # the criterion is tried from 3 windows on
+POLAR_SPEED_RANGE = 0.01     # range of speed over the window / its mean
+POLAR_ROLL_RANGE = 0.5       # deg, range of heel
+POLAR_Z_RANGE = 0.02         # m, range of ride height (position.z)
+POLAR_START = 0.667          # initial.speed = autopilot.speed = 0.667 TWS
+POLAR_FOILING = 0.05         # foiling: wettedSurface.ratio below this
+POLAR_STOP = 180.0           # s, the time limit of a point
+POLAR_OUTPUTS = ("speed", "attitude.roll", "drift", "attitude.pitch", "position.z",
+                 "wettedSurface.ratio", "rudder.angle", "foil.rake", "wing.angle",
+                 "wind.apparentSpeed", "wind.apparentAngle")
+# the keys of a point, as `foilcat polar --json` gives them
+POLAR_KEYS = ("tws", "twa", "speed", "vmg", "roll", "leeway", "pitch", "rideHeight",
+              "wettedSurface_ratio", "foiling", "rudder", "rake", "wing", "apparentWindSpeed",
+              "apparentWindAngle", "speed_range", "roll_range", "rideHeight_range", "time",
+              "converged", "tack", "reason")
+
+
+def _polar_window(cols, i0, i1):
+    """(ranges (speed relative, roll deg, z m), means of POLAR_OUTPUTS) over
+    the samples i0..i1, summed in order as the master does."""
+    means = []
+    for c in cols:
+        acc = 0.0
+        for i in range(i0, i1 + 1):
+            acc += c[i]
+        means.append(acc / (i1 - i0 + 1))
+    sp, ro, z = (cols[0][i0:i1 + 1], cols[1][i0:i1 + 1], cols[4][i0:i1 + 1])
+    ranges = ((max(sp) - min(sp)) / abs(means[0]), (max(ro) - min(ro)) / DEG2RAD,
+              max(z) - min(z))
+    return ranges, means
+
+
+def _polar_steady(ranges):
+    return (ranges[0] < POLAR_SPEED_RANGE and ranges[1] < POLAR_ROLL_RANGE
+            and ranges[2] < POLAR_Z_RANGE)
+
+
+class PolarLogic:
+    """No rudder order (the autopilot steers); done once the last window is
+    steady (tried from POLAR_SETTLE_WINDOWS windows on)."""
+
+    execute_time = 0.0
+
+    def __init__(self, n_window, settle):
+        self.n_window, self.settle = n_window, settle
+        self.done = False
+        self.cols = None
+
+    def observe(self, t, row, names):
+        if self.cols is None:
+            self.idx = [names.index(n) for n in POLAR_OUTPUTS]
+            self.cols = [[] for _ in POLAR_OUTPUTS]
+        for c, i in zip(self.cols, self.idx):
+            c.append(row[i])
+        last = len(self.cols[0]) - 1
+        if last < self.n_window or t < self.settle - 1e-9:
+            return
+        ranges, _ = _polar_window(self.cols, last - self.n_window, last)
+        self.done = _polar_steady(ranges)
+
+    def command_deg(self, k, t, yaw):
+        return None
+
+
+def polar_settings(tws, twa_deg, foils, tack="starboard", heading=0.0):
+    """The (name, text) settings of one point beyond simulate's own (the
+    master's `polar` prepare and point set-up), and the start speed."""
+    port = tack == "port"
+    sign = 1.0 if port else -1.0
+    frm = math.remainder(heading + sign * twa_deg * DEG2RAD, 2.0 * math.pi)
+    s = [("propulsion.mode", "3"), ("wing.controller", "true"), ("rudder.autopilot", "true"),
+         ("wing.feather", "false"), ("initial.heading", repr(heading)),
+         ("wind.speed", repr(float(tws))), ("wind.direction", repr(frm)),
+         ("autopilot.heading", repr(heading)), ("crew.side", "1" if port else "-1")]
+    if foils:
+        s += [("foil.controller", "true"), ("tfoil.controller", "true")]
+    return s, POLAR_START * tws
+
+
+def run_polar_point(fmu=None, tws=15.43, twa_deg=90.0, foils=0, tack="starboard",
+                    stop_time=POLAR_STOP, step=STEP, window=POLAR_WINDOW, settings=()):
+    """One point of the polar through fmpy: the dict of `foilcat polar
+    --json`'s point (without cpu_time)."""
+    n_window = int(round(window / step))
+    if n_window < 2:
+        raise ManeuverError(f"window {window} s must span at least 2 communication steps")
+    logic = PolarLogic(n_window, POLAR_SETTLE_WINDOWS * window)
+    own, start = polar_settings(tws, twa_deg, foils, tack)
+    s = simulate(logic, fmu, start, stop_time, step, foils, own + list(settings))
+    cols = [[float(x) for x in s[n]] for n in POLAR_OUTPUTS]
+    last = len(cols[0]) - 1
+    t = float(s["time"][-1])
+    nan3 = (NAN, NAN, NAN)
+    ranges, means, before = nan3, [NAN] * len(POLAR_OUTPUTS), None
+    converged = False
+    if last >= n_window:
+        ranges, means = _polar_window(cols, last - n_window, last)
+        converged = bool(t >= logic.settle - 1e-9 and _polar_steady(ranges))
+        if last >= 2 * n_window:
+            before = _polar_window(cols, last - 2 * n_window, last - n_window)[1]
+    if converged:
+        reason = "steady"
+    else:
+        if before is None:
+            state = "too short for a window"
+        else:
+            cycle = (abs(means[0] - before[0]) < POLAR_SPEED_RANGE * abs(means[0])
+                     and abs(means[1] - before[1]) / DEG2RAD < POLAR_ROLL_RANGE
+                     and abs(means[4] - before[4]) < POLAR_Z_RANGE)
+            state = "a limit cycle" if cycle else "still changing"
+        reason = (f"time limit {stop_time:g} s, {state}: over the last {window:g} s speed range "
+                  f"{100 * ranges[0]:.3g} % (limit {100 * POLAR_SPEED_RANGE:g}), heel range "
+                  f"{ranges[1]:.3g} deg (limit {POLAR_ROLL_RANGE:g}), ride height range "
+                  f"{ranges[2]:.3g} m (limit {POLAR_Z_RANGE:g})")
+    m = dict(zip(POLAR_OUTPUTS, means))
+    return dict(tws=float(tws), twa=float(twa_deg), speed=m["speed"],
+                vmg=m["speed"] * math.cos(twa_deg * DEG2RAD),
+                roll=m["attitude.roll"] * RAD2DEG, leeway=m["drift"] * RAD2DEG,
+                pitch=m["attitude.pitch"] * RAD2DEG, rideHeight=m["position.z"],
+                wettedSurface_ratio=m["wettedSurface.ratio"],
+                foiling=bool(m["wettedSurface.ratio"] < POLAR_FOILING),
+                rudder=m["rudder.angle"] * RAD2DEG, rake=m["foil.rake"] * RAD2DEG,
+                wing=m["wing.angle"] * RAD2DEG, apparentWindSpeed=m["wind.apparentSpeed"],
+                apparentWindAngle=m["wind.apparentAngle"] * RAD2DEG,
+                speed_range=100 * ranges[0], roll_range=ranges[1], rideHeight_range=ranges[2],
+                time=t, converged=converged, tack=tack, reason=reason)

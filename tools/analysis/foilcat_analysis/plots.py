@@ -15,7 +15,7 @@ left the trajectory of G with the execute point and, for a turning circle,
 the advance and tactical diameter (for a zigzag, the rudder reversals), right
 heading change, rudder, roll, heave and speed against time; the annotated
 values from --json, else NAME.json beside NAME.csv, else computed from the
-CSV.
+CSV. plot_polar: the velocity polar of `foilcat polar --json` (docs/polars.md).
 """
 
 import argparse
@@ -589,6 +589,70 @@ def plot_seaway(planes, rows, dofs, props, outdir):
     save(fig, pathlib.Path(outdir) / "seaway-phase.png")
 
 
+def best_vmg(points):
+    """{"upwind": point, "downwind": point} of the converged points with the
+    largest VMG towards (TWA < 90 deg) and away from (TWA > 90 deg) the
+    wind, the keys left out where there is none."""
+    ok = [p for p in points if p.get("converged") and p.get("vmg") is not None
+          and math.isfinite(float(p["vmg"]))]
+    out = {}
+    up = [p for p in ok if float(p["twa"]) < 90.0]
+    down = [p for p in ok if float(p["twa"]) > 90.0]
+    if up:
+        out["upwind"] = max(up, key=lambda p: float(p["vmg"]))
+    if down:
+        out["downwind"] = min(down, key=lambda p: float(p["vmg"]))
+    return out
+
+
+def plot_polar(points, out, title=None):
+    """The velocity polar (`foilcat polar --json` points): boat speed
+    against the true wind angle in polar axes (0 deg up: the wind from the
+    top), one curve per true wind speed in the sequential colour map,
+    foiling points filled, points that did not converge as crosses, the best
+    upwind and downwind VMG of each TWS ringed. Returns out."""
+    by_tws = {}
+    for p in points:
+        by_tws.setdefault(float(p["tws"]), []).append(p)
+    fig = plt.figure(figsize=(6.5, 6.5))
+    ax = fig.add_subplot(projection="polar")
+    ax.set_theta_zero_location("N")
+    ax.set_theta_direction(-1)   # TWA clockwise from the wind, starboard tack drawn to the right
+    ax.set_thetamin(0)
+    ax.set_thetamax(180)
+    colours = sequential(len(by_tws))
+    for c, (tws, pts) in zip(colours, sorted(by_tws.items())):
+        pts = sorted(pts, key=lambda p: float(p["twa"]))
+        ok = [p for p in pts if p.get("converged") and p.get("speed") is not None]
+        th = [math.radians(float(p["twa"])) for p in ok]
+        sp = [float(p["speed"]) for p in ok]
+        ax.plot(th, sp, color=c, lw=1.5, label=f"TWS {tws:g} m/s ({tws / 0.514444:.0f} kn)")
+        for p, t_, v in zip(ok, th, sp):
+            ax.plot([t_], [v], "o", ms=7, color=c, mfc=c if p.get("foiling") else "white")
+        for p in pts:
+            if not p.get("converged") and p.get("speed") is not None \
+                    and math.isfinite(float(p["speed"])):
+                ax.plot([math.radians(float(p["twa"]))], [float(p["speed"])], "x", ms=8, color=c)
+        for which, p in best_vmg(pts).items():
+            ax.plot([math.radians(float(p["twa"]))], [float(p["speed"])], "o", ms=15, mfc="none",
+                    mec="k", mew=1.2)
+            ax.annotate(f"best {which} VMG {abs(float(p['vmg'])):.2f} m/s",
+                        (math.radians(float(p["twa"])), float(p["speed"])),
+                        textcoords="offset points", xytext=(10, -12 if which == "upwind" else 8),
+                        fontsize=7)
+    ax.plot([], [], "o", color="0.3", label="foiling (S/S0 < 0.05)")
+    ax.plot([], [], "o", color="0.3", mfc="white", label="hull in the water")
+    ax.plot([], [], "x", color="0.3", label="not converged")
+    ax.plot([], [], "o", ms=12, mfc="none", mec="k", label="best VMG up/downwind")
+    ax.set_xlabel("true wind angle [deg]; radius: boat speed [m/s]")
+    ax.legend(fontsize=7, loc="lower left", bbox_to_anchor=(0.0, -0.15))
+    ax.grid(alpha=0.4)
+    if not points:
+        ax.text(0.5, 0.5, "no point", transform=ax.transAxes, ha="center", color="0.4")
+    ax.set_title(title or "velocity polar", fontsize=10)
+    return save(fig, pathlib.Path(out))
+
+
 # ---------------------------------------------------------------------------
 # command line
 
@@ -635,3 +699,27 @@ def main_maneuvers(argv=None):
             failed += 1
     return 1 if failed else 0
 
+
+
+def main_polar(argv=None):
+    import json
+
+    ap = argparse.ArgumentParser(prog="foilcat-analysis plot-polar",
+                                 description="the velocity polar of `foilcat polar --json`")
+    ap.add_argument("json", help="the points, as `foilcat polar --json` prints them")
+    ap.add_argument("--out", help="the PNG (default: beside the JSON, NAME.png)")
+    a = ap.parse_args(argv)
+    try:
+        with open(a.json) as f:
+            points = json.load(f)["points"]
+    except (OSError, ValueError, KeyError, TypeError) as e:
+        print(f"plot-polar: {a.json}: not the output of foilcat polar --json ({e})",
+              file=sys.stderr)
+        return 2
+    out = a.out or str(pathlib.Path(a.json).with_suffix(".png"))
+    plot_polar(points, out)
+    for which, p in best_vmg(points).items():
+        print(f"plot-polar: best {which} VMG {abs(float(p['vmg'])):.3f} m/s at TWA "
+              f"{float(p['twa']):g} deg, TWS {float(p['tws']):g} m/s")
+    print(f"plot-polar: {out}")
+    return 0

@@ -16,8 +16,9 @@ hull and sail dimension of resources/yacht.xml by 10 % on a copy, in turn,
 and fails unless every change moves at least one reference result beyond
 its tolerance (docs/reference-results.md).
 
-A group is a set of runs of the C master: the `basic` and `maneuvers` groups
-are the main job's runs (tools/main.sh), the `studies-*` groups the foil
+A group is a set of runs of the C master: the `basic`, `maneuvers` and
+`polar` groups are the main job's runs (tools/main.sh; a polar a point per
+run, its metrics the point's), the `studies-*` groups the foil
 studies' (foilcat-analysis studies), whose tables' rows are pinned with the
 metrics of their runs. Adding a case is adding it to GROUPS (or to the
 studies), then `update`.
@@ -51,13 +52,16 @@ TOLERANCE = {"rel": 1e-6, "abs": 1e-9}
 PERTURBATIONS = (["--set", "solver.maxStep=0.0499999999"], ["--set", "solver.maxStep=0.0500000001"])
 SPREAD = 10.0
 # metrics that are the machine's, not the model's
-MACHINE = ("wall_time", "real_time_factor")
+MACHINE = ("wall_time", "real_time_factor", "cpu_time")
 # study table columns of free text (messages), not compared
 FREE_TEXT = ("note", "reason")
 
 MANEUVERS = [(f"turning-circle-Fn{fn}", f"turning-circle --foils none --rudder 35 --froude {fn}")
              for fn in ("0.1", "0.2", "0.3", "0.4", "0.5", "0.6", "0.7", "0.85")]
 MANEUVERS.append(("zigzag-20-20", "zigzag --foils none --rudder 20 --heading 20 --speed 7.717"))
+# the main job's velocity polar (tools/main.sh), a point per run
+POLAR = [(f"polar-L-tws15.43-twa{a}", f"polar --foils L --tws 15.43 --twa {a}")
+         for a in ("60", "90", "120", "150")]
 
 # group: (what it pins, runs [(case, master arguments)] or the studies and their tables)
 GROUPS = {
@@ -66,6 +70,7 @@ GROUPS = {
         ("decay-roll", "decay --dof roll"), ("decay-pitch", "decay --dof pitch")]),
     "maneuvers": ("the bare-hull turning circles across Fn and the 20/20 zigzag of tools/main.sh",
                   MANEUVERS),
+    "polar": ("the velocity polar of the L-foils in 30 kn of tools/main.sh (docs/polars.md)", POLAR),
     "studies-turning": ("turning circles of the bare hull, L- and V-foils and their roll phase "
                         "planes (docs/foil-studies.md sections 1-4)",
                         {"studies": ["turning", "phase"], "tables": ["turning", "phase"]}),
@@ -144,6 +149,8 @@ def _master(master, fmu, args, extra):
     if r.returncode != 0:
         raise RuntimeError(f"foilcat {args}: {r.stderr.strip()}")
     m = json.loads(r.stdout)
+    if isinstance(m.get("points"), list) and len(m["points"]) == 1:  # a point of a polar
+        m = m["points"][0]
     return {k: v for k, v in m.items() if k not in MACHINE}
 
 

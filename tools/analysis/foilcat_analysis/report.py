@@ -18,6 +18,9 @@ data files by their paths relative to RESULTS) and RESULTS/report.md:
   beyond, not pass/fail for a yacht), the overlay of the turning circles
   (turning-circles.png, drawn here in the sequential colour map of
   foilcat_analysis.plots) and each run's plot;
+- the velocity polar (polar.json of `foilcat polar --json`): its plot
+  (polar.png, drawn here by foilcat_analysis.plots.plot_polar) and its
+  table, the best VMG upwind and downwind;
 - the foil studies (studies/STUDY.csv of foilcat_analysis.studies): their
   tables in words with units, their plots against the Froude number, and the
   paper's findings beside the results, each with what these results say;
@@ -651,6 +654,52 @@ def section_studies(res, placed):
     return blocks
 
 
+POLAR = "polar.png"
+POLAR_COLUMNS = [("tws", "TWS [m/s]", ".2f"), ("twa", "TWA [deg]", ".0f"),
+                 ("speed", "speed [m/s]", ".2f"), ("vmg", "VMG [m/s]", ".2f"),
+                 ("roll", "heel [deg]", ".2f"), ("leeway", "leeway [deg]", ".2f"),
+                 ("pitch", "pitch [deg]", ".2f"), ("rideHeight", "ride height [m]", ".3f"),
+                 ("wettedSurface_ratio", "S/S0", ".3f"), ("foiling", "foiling", None),
+                 ("rudder", "rudder [deg]", ".2f"), ("rake", "rake [deg]", ".2f"),
+                 ("wing", "wing [deg]", ".1f"), ("apparentWindSpeed", "AWS [m/s]", ".2f"),
+                 ("apparentWindAngle", "AWA [deg]", ".1f"), ("time", "time to steady [s]", ".1f"),
+                 ("converged", "converged", None)]
+
+
+def section_polar(res, placed):
+    """The velocity polar of polar.json (`foilcat polar --json`), if any."""
+    doc = load_json(res / "polar.json")
+    if doc is None or not isinstance(doc.get("points"), list):
+        return []
+    pts = doc["points"]
+    blocks = [h(2, "Velocity polar"),
+              para("`foilcat polar` (docs/polars.md): each point a fresh run on starboard tack "
+                   "under the wing, heading, ride-height and pitch controllers, the crew on the "
+                   "windward hull, from 0.667 TWS until steady (over the last 10 s the ranges of "
+                   "speed below 1 %, heel below 0.5 deg, ride height below 0.02 m) or 180 s; "
+                   "the values are the means over that window. Heel and leeway are signed as "
+                   "roll and drift: negative heel and positive leeway are to leeward (port) on "
+                   "starboard tack.")]
+    plots.plot_polar(pts, res / POLAR, "velocity polar (foilcat polar)")
+    blocks.append(image(POLAR, "boat speed against the true wind angle, one curve per true wind "
+                               "speed; filled: foiling (S/S0 < 0.05); ringed: the best VMG upwind "
+                               "and downwind"))
+    placed.add(POLAR)
+    rows = [[fmt(p.get(k)) if d is None else fmt(num(p.get(k)), d) for k, _, d in POLAR_COLUMNS]
+            for p in pts]
+    blocks.append(Table([t for _, t, _ in POLAR_COLUMNS], rows, "polar.json, polar.csv"))
+    best = plots.best_vmg(pts)
+    notes = [f"best {w} VMG {abs(num(p['vmg'])):.2f} m/s at TWA {num(p['twa']):.0f} deg in "
+             f"TWS {num(p['tws']):.2f} m/s" for w, p in best.items()]
+    bad = [f"TWA {num(p['twa']):.0f} deg in TWS {num(p['tws']):.2f} m/s: {p.get('reason', '')}"
+           for p in pts if not p.get("converged")]
+    if notes:
+        blocks.append(para("; ".join(notes) + "."))
+    if bad:
+        blocks.append(para("Not converged: " + "; ".join(bad) + "."))
+    return blocks
+
+
 def section_other(res, placed):
     others = sorted(str(p.relative_to(res)) for d in (res, res / "studies") if d.is_dir()
                     for p in d.glob("*.png"))
@@ -679,7 +728,8 @@ def build(res, fmu, overlay=True):
     """The page's blocks and the plots placed."""
     placed = set()
     blocks = (section_provenance(res, fmu) + section_particulars(fmu) + section_basic(res, placed)
-              + section_maneuvers(res, placed, overlay) + section_studies(res, placed))
+              + section_maneuvers(res, placed, overlay) + section_polar(res, placed)
+              + section_studies(res, placed))
     blocks += section_other(res, placed) + section_files(res)
     return blocks, placed
 

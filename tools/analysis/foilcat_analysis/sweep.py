@@ -9,8 +9,10 @@ maneuver(s) and a grid of parameters; the runner makes the Cartesian product
 of the grid's lists (and of each [[cases]] entry merged into the grid), and
 runs every case as one Dask task: the maneuver of foilcat_analysis.fmpy_driver driven
 through fmpy (the same procedure and metrics as the C master's
-`foilcat turning-circle` / `foilcat zigzag`, docs/maneuvers.md), or the
-master's `foilcat straight` run. Keys:
+`foilcat turning-circle` / `foilcat zigzag`, docs/maneuvers.md), a point of
+the master's `foilcat polar` (maneuver "polar", docs/polars.md: its metrics
+are the point's, `speed` the boat speed sailed), or the master's
+`foilcat straight` run. Keys:
 
     title = "..."                      # optional, printed
     fmu = "../build/FoilingCatamaran.fmu"   # optional, relative to this file
@@ -20,6 +22,8 @@ master's `foilcat straight` run. Keys:
     speed = [5.0, 8.0]                 # U0, m/s (initial.speed = autopilot.speed)
     rudder = 35.0                      # deg (default 35 turning circle, 20 zigzag)
     heading = 20.0                     # deg, the zigzag's checking heading (default 20)
+    tws = [10.29, 15.43]               # polar: true wind speed, m/s (the start 0.667 TWS)
+    twa = [60.0, 90.0]                 # polar: true wind angle, deg (starboard tack)
     approach = 20.0                    # s, execute time t_e
     step = 0.05                        # s, communication step
     stop_time = 320.0                  # s (default t_e + 300 / t_e + 200 / 60)
@@ -63,13 +67,14 @@ from . import metrics as mv
 from .paths import default_fmu
 
 NAN = float("nan")
-MANEUVERS = ("turning-circle", "zigzag", "straight")
+MANEUVERS = ("turning-circle", "zigzag", "straight", "polar")
 FOILS = {"none": 0, "L": 1, "V": 2}
 # the parameters of a case, in the table's column order
-PARAMS = ("maneuver", "foils", "speed", "rudder", "heading", "approach", "step", "stop_time")
+PARAMS = ("maneuver", "foils", "speed", "rudder", "heading", "approach", "step", "stop_time",
+          "tws", "twa")
 # FMU variables the runner sets from a key of its own (a `set` of them is refused)
 DRIVEN = {"foils": "foils", "initial.speed": "speed", "autopilot.speed": "speed"}
-NUMBERS = ("speed", "rudder", "heading", "approach", "step", "stop_time")
+NUMBERS = ("speed", "rudder", "heading", "approach", "step", "stop_time", "tws", "twa")
 DEFAULTS = dict(foils="none", speed=5.0, approach=mv.APPROACH, step=mv.STEP)
 RUDDER_DEFAULT = {"turning-circle": 35.0, "zigzag": 20.0}
 HEADING_DEFAULT = 20.0
@@ -85,6 +90,8 @@ METRICS = {
     # `foilcat straight` (tools/master/straight.c): time averages over the whole run
     "straight": ("speed_mean", "x_final", "y_final", "roll_mean", "pitch_mean", "heave_mean",
                  "thrust_mean"),
+    # `foilcat polar` (tools/master/polar.c): one point, without its machine's cpu_time
+    "polar": tuple(k for k in drv.POLAR_KEYS if k not in ("tws", "twa")),
 }
 OK, REFUSED, FAILED = "ok", "refused", "failed"
 
@@ -115,7 +122,9 @@ def _check_param(where, key, v):
     v = float(v)
     if key in ("step", "stop_time") and not v > 0.0:
         raise SweepFileError(f"{where}: must be positive, got {v!r}")
-    if key in ("speed", "approach") and v < 0.0:
+    if key == "twa" and not 0.0 <= v <= 180.0:
+        raise SweepFileError(f"{where}: must be within 0 to 180 deg, got {v!r}")
+    if key in ("speed", "approach", "tws") and v < 0.0:
         raise SweepFileError(f"{where}: must not be negative, got {v!r}")
     return v
 
@@ -258,6 +267,14 @@ def make_case(params, sets):
     else:
         c["rudder"] = c["approach"] = None
     c["heading"] = float(c.get("heading", HEADING_DEFAULT)) if m in USES_HEADING else None
+    if m == "polar":  # the start is 0.667 TWS, as the master's polar without --speed
+        if "tws" not in c or "twa" not in c:
+            raise SweepFileError("a polar needs grid keys tws and twa")
+        c["speed"] = None
+        c["tws"], c["twa"] = float(c["tws"]), float(c["twa"])
+        c.setdefault("stop_time", drv.POLAR_STOP)
+    else:
+        c["tws"] = c["twa"] = None
     if c.get("stop_time") is None:
         c["stop_time"] = (STRAIGHT_STOP if m == "straight" else
                           c["approach"] + (mv.TURN_EXTRA if m == "turning-circle"
@@ -277,7 +294,11 @@ def set_text(v):
 
 def master_args(case):
     """The C master's command line (after the program) for the same case."""
-    a = [case["maneuver"], "--foils", case["foils"], "--speed", repr(case["speed"])]
+    if case["maneuver"] == "polar":
+        a = ["polar", "--foils", case["foils"], "--tws", repr(case["tws"]), "--twa",
+             repr(case["twa"])]
+    else:
+        a = [case["maneuver"], "--foils", case["foils"], "--speed", repr(case["speed"])]
     if case["rudder"] is not None:
         a += ["--rudder", repr(case["rudder"])]
     if case["heading"] is not None:
@@ -389,7 +410,11 @@ def _run_case(case, fmu_ref):
         kw = dict(fmu=fmu, speed=case["speed"], rudder_deg=case["rudder"],
                   execute_time=case["approach"], stop_time=case["stop_time"], step=case["step"],
                   foils=FOILS[case["foils"]], settings=settings)
-        if case["maneuver"] == "turning-circle":
+        if case["maneuver"] == "polar":
+            m = drv.run_polar_point(fmu, case["tws"], case["twa"], FOILS[case["foils"]],
+                                    stop_time=case["stop_time"], step=case["step"],
+                                    settings=settings)
+        elif case["maneuver"] == "turning-circle":
             _, m = drv.run_turning_circle(**kw)
         elif case["maneuver"] == "zigzag":
             _, m = drv.run_zigzag(heading_deg=case["heading"], **kw)
