@@ -131,7 +131,7 @@ def test_doc_links_resolve():
 
 CITE = re.compile(r"\bdocs/([\w.-]+\.(?:md|csv))(?:#([\w-]+))?")
 BARE = re.compile(r"(?<![\w/\[(#.\"'-])((?:model|data|interface|conventions|maneuvers|usage|variables|"
-                  r"sweeps|foil-studies|reference-results)\.md)\b")
+                  r"sweeps|polars|foil-studies|reference-results)\.md)\b")
 
 
 def test_citations_of_the_docs_exist():

@@ -62,6 +62,8 @@ MANEUVERS.append(("zigzag-20-20", "zigzag --foils none --rudder 20 --heading 20 
 # the main job's velocity polar (tools/main.sh), a point per run
 POLAR = [(f"polar-L-tws15.43-twa{a}", f"polar --foils L --tws 15.43 --twa {a}")
          for a in ("60", "90", "120", "150")]
+# the point that only just meets the criterion, with a window twice as long (docs/polars.md)
+POLAR.append(("polar-L-tws15.43-twa120-window20", "polar --foils L --tws 15.43 --twa 120 --window 20"))
 
 # group: (what it pins, runs [(case, master arguments)] or the studies and their tables)
 GROUPS = {
