@@ -12,7 +12,7 @@
 #   3. bare-hull turning circles (35 deg) at Fn 0.1-0.85 and a 20/20 zigzag
 #      at 15 kn, two runs at a time; the metrics table of 2 and 3 with the
 #      IMO markers (results/maneuvers.{csv,json});
-#   4. the velocity polar of the L-foils in 30 kn of true wind at TWA 60, 90,
+#   4. the velocity polar of the L-foils in 20 and 30 kn of true wind at TWA 60, 90,
 #      120, 150 deg (foilcat polar, results/polar.{json,csv});
 #   5. foilcat-analysis studies all (results/studies/);
 #   6. foilcat-analysis report.
@@ -109,9 +109,9 @@ mapfile -t tc_csv < <(csvs turning-circle-)
 mapfile -t zz_csv < <(csvs zigzag-)
 [ "${#zz_csv[@]}" -eq 0 ] || "$ANALYSIS" plot-maneuvers zigzag "${zz_csv[@]}" || failed+=("zigzag-plots")
 
-step 4 "velocity polar (foilcat polar --foils L --tws 15.43 --twa 60,90,120,150)"
+step 4 "velocity polar (foilcat polar --foils L --tws 10.29,15.43 --twa 60,90,120,150)"
 rm -f "$RES"/polar.*
-if "$MASTER" polar --foils L --tws 15.43 --twa 60,90,120,150 --json --out "$RES/polar.csv" \
+if "$MASTER" polar --foils L --tws 10.29,15.43 --twa 60,90,120,150 --json --out "$RES/polar.csv" \
     > "$RES/polar.json" 2> "$TMP/polar.err"; then
   "$ANALYSIS" plot-polar "$RES/polar.json" --out "$RES/polar.png" || failed+=("polar-plot")
 else

@@ -620,7 +620,8 @@ def plot_polar(points, out, title=None):
     ax.set_theta_direction(-1)   # TWA clockwise from the wind, starboard tack drawn to the right
     ax.set_thetamin(0)
     ax.set_thetamax(180)
-    colours = sequential(len(by_tws))
+    # one TWS: a dark colour of the map, not its lightest
+    colours = sequential(len(by_tws)) if len(by_tws) > 1 else [plt.get_cmap(SEQUENTIAL)(0.3)]
     for c, (tws, pts) in zip(colours, sorted(by_tws.items())):
         pts = sorted(pts, key=lambda p: float(p["twa"]))
         ok = [p for p in pts if p.get("converged") and p.get("speed") is not None]
@@ -644,12 +645,12 @@ def plot_polar(points, out, title=None):
     ax.plot([], [], "o", color="0.3", mfc="white", label="hull in the water")
     ax.plot([], [], "x", color="0.3", label="not converged")
     ax.plot([], [], "o", ms=12, mfc="none", mec="k", label="best VMG up/downwind")
-    ax.set_xlabel("true wind angle [deg]; radius: boat speed [m/s]")
-    ax.legend(fontsize=7, loc="lower left", bbox_to_anchor=(0.0, -0.15))
+    ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.07), ncol=2)
     ax.grid(alpha=0.4)
     if not points:
         ax.text(0.5, 0.5, "no point", transform=ax.transAxes, ha="center", color="0.4")
-    ax.set_title(title or "velocity polar", fontsize=10)
+    ax.set_title(f"{title or 'velocity polar'}\nboat speed [m/s] against the true wind angle "
+                 "[deg]", fontsize=10)
     return save(fig, pathlib.Path(out))
 
 

@@ -60,8 +60,8 @@ MANEUVERS = [(f"turning-circle-Fn{fn}", f"turning-circle --foils none --rudder 3
              for fn in ("0.1", "0.2", "0.3", "0.4", "0.5", "0.6", "0.7", "0.85")]
 MANEUVERS.append(("zigzag-20-20", "zigzag --foils none --rudder 20 --heading 20 --speed 7.717"))
 # the main job's velocity polar (tools/main.sh), a point per run
-POLAR = [(f"polar-L-tws15.43-twa{a}", f"polar --foils L --tws 15.43 --twa {a}")
-         for a in ("60", "90", "120", "150")]
+POLAR = [(f"polar-L-tws{w}-twa{a}", f"polar --foils L --tws {w} --twa {a}")
+         for w in ("10.29", "15.43") for a in ("60", "90", "120", "150")]
 # the point that only just meets the criterion, with a window twice as long (docs/polars.md)
 POLAR.append(("polar-L-tws15.43-twa120-window20", "polar --foils L --tws 15.43 --twa 120 --window 20"))
 
@@ -152,7 +152,7 @@ def _master(master, fmu, args, extra):
         raise RuntimeError(f"foilcat {args}: {r.stderr.strip()}")
     m = json.loads(r.stdout)
     if isinstance(m.get("points"), list) and len(m["points"]) == 1:  # a point of a polar
-        m = m["points"][0]
+        m = {k: v for k, v in m["points"][0].items() if k not in FREE_TEXT}
     return {k: v for k, v in m.items() if k not in MACHINE}
 
 
