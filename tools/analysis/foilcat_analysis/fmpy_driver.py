@@ -2,7 +2,9 @@
 setupExperiment, parameters, initialisation, the doStep loop with the rudder
 logic of the maneuver at every communication point, terminate, free), every
 non-String output recorded. The maneuvers' set-up is the master's
-(docs/maneuvers.md), so that the two can be compared."""
+(docs/maneuvers.md), so that the two can be compared; so are a velocity
+polar's points (run_polar_point: the set-up and steady-state criterion of
+`foilcat polar`, docs/polars.md)."""
 
 import contextlib
 import math

@@ -72,7 +72,8 @@ GROUPS = {
         ("decay-roll", "decay --dof roll"), ("decay-pitch", "decay --dof pitch")]),
     "maneuvers": ("the bare-hull turning circles across Fn and the 20/20 zigzag of tools/main.sh",
                   MANEUVERS),
-    "polar": ("the velocity polar of the L-foils in 30 kn of tools/main.sh (docs/polars.md)", POLAR),
+    "polar": (("the velocity polar of the L-foils in 20 and 30 kn of tools/main.sh, and TWA 120 "
+              "deg in 30 kn with a 20 s window (docs/polars.md)"), POLAR),
     "studies-turning": ("turning circles of the bare hull, L- and V-foils and their roll phase "
                         "planes (docs/foil-studies.md sections 1-4)",
                         {"studies": ["turning", "phase"], "tables": ["turning", "phase"]}),
