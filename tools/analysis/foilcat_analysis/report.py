@@ -688,9 +688,11 @@ def section_polar(res, placed):
     rows = [[fmt(p.get(k)) if d is None else fmt(num(p.get(k)), d) for k, _, d in POLAR_COLUMNS]
             for p in pts]
     blocks.append(Table([t for _, t, _ in POLAR_COLUMNS], rows, "polar.json, polar.csv"))
-    best = plots.best_vmg(pts)
-    notes = [f"best {w} VMG {abs(num(p['vmg'])):.2f} m/s at TWA {num(p['twa']):.0f} deg in "
-             f"TWS {num(p['tws']):.2f} m/s" for w, p in best.items()]
+    notes = []
+    for tws in sorted({num(p["tws"]) for p in pts}):
+        best = plots.best_vmg([p for p in pts if num(p["tws"]) == tws])
+        notes += [f"TWS {tws:.2f} m/s: best {w} VMG {abs(num(p['vmg'])):.2f} m/s at TWA "
+                  f"{num(p['twa']):.0f} deg" for w, p in best.items()]
     bad = [f"TWA {num(p['twa']):.0f} deg in TWS {num(p['tws']):.2f} m/s: {p.get('reason', '')}"
            for p in pts if not p.get("converged")]
     if notes:
