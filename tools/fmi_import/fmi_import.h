@@ -116,6 +116,10 @@ const fcm_variable *fcm_find(const fcm_fmu *fmu, const char *name);
  * when none is close. */
 void fcm_suggest(const fcm_fmu *fmu, const char *name, char *buf, size_t len);
 
+/* The same among any `count` names (a command's scenarios, say), in their
+ * order among equals. */
+void fcm_suggest_among(const char *name, const char *const *names, size_t count, char *buf, size_t len);
+
 /* The value reference of `name`, which must have type `type`. Returns 0, or
  * -1 with a reason naming the variable. */
 int fcm_vr(const fcm_fmu *fmu, const char *name, fcm_type type, fmi2ValueReference *vr,

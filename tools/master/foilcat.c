@@ -129,7 +129,13 @@ static int fcm_parse_args(int argc, char **argv, fcm_options *o, const fcm_scena
     o->scenario = argv[1];
     *sc = fcm_find_scenario(o->scenario);
     if (*sc == NULL) {
-        fcm_seterr(err, errlen, "unknown scenario '%s' (try foilcat --help)", o->scenario);
+        const char *names[32];
+        size_t n = fcm_n_scenarios < 32 ? fcm_n_scenarios : 32;
+        for (size_t i = 0; i < n; i++) names[i] = fcm_scenarios[i].name;
+        char hint[160];
+        fcm_suggest_among(o->scenario, names, n, hint, sizeof hint);
+        fcm_seterr(err, errlen, "unknown scenario '%s'%s (try foilcat --help)", o->scenario,
+                   hint);
         return -1;
     }
     for (int i = 2; i < argc; i++) {
@@ -254,7 +260,7 @@ int main(int argc, char **argv)
     const fcm_scenario *sc = NULL;
     fcm_fmu *fmu = NULL;
     fcm_assignments assign = {NULL, 0, 0};
-    fcm_report rep = {NULL, 0, 0};
+    fcm_report rep = {NULL, 0, 0, NULL, NULL, 0, 0};
     fcm_inputs inputs;
     memset(&inputs, 0, sizeof inputs);
 
