@@ -25,6 +25,7 @@ import subprocess
 import sys
 import time
 
+import distributed
 import pytest
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
@@ -567,6 +568,10 @@ def test_all_workers_lost(fmu_path, tmp_path):
                                        "--no-nanny", "--no-dashboard", "--local-directory",
                                        str(tmp_path / "worker-space")], cwd=tmp_path,
                                       stdout=wo, stderr=subprocess.STDOUT)
+        # the worker registered before the run starts: its 1 s of grace is
+        # for the worker's loss, not for the worker's start-up on a busy machine
+        with distributed.Client(address, timeout="60s") as client:
+            client.wait_for_workers(1, timeout=120)
         proc = start(args + ["--resume"], log)
         wait_rows(out, proc, 1, log)
         worker.kill()
