@@ -274,6 +274,17 @@ int main(int argc, char **argv)
         fc_HydroWorkspaceDestroy(ws);
         fc_HullDestroy(h);
     }
+    /* the two figures of the waves against their limits: the growth from
+     * the mesh nearest 4k facets to the next, and the wave/calm ratio there */
+    int i4 = -1;
+    for (int a = 0; a < argc - first; a++)
+        if (i4 < 0 || fabs(log(facets[a] / 4000.0)) < fabs(log(facets[i4] / 4000.0))) i4 = a;
+    if (i4 >= 0) {
+        printf("\nwaves at %d facets: %.2f x the calm evaluation (limit 3)\n", facets[i4], best[i4][1] / best[i4][0]);
+        if (i4 + 1 < argc - first)
+            printf("waves from %d to %d facets: the evaluation grows %.2f x (limit 2.5)\n", facets[i4], facets[i4 + 1],
+                   best[i4 + 1][1] / best[i4][1]);
+    }
     if (fc_HydroKernelFor() == FC_KERNEL_AVX2) {
         printf("\nthe kernels' builds (the same results bit for bit): x86-64 baseline against AVX2, chosen here\n\n");
         printf("%7s | %10s %10s %6s | %10s %10s %6s\n", "facets", "calm base", "calm AVX2", "gain", "waves base",
