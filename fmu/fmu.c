@@ -1161,7 +1161,7 @@ typedef struct {
 
 #define SNAPSHOT_MAGIC 0x46435331u /* "FCS1" in memory */
 #define SERIAL_MAGIC "FOILCAT-FMUSTATE"
-#define SERIAL_VERSION 3u /* 3: solver.maxEvaluations */
+#define SERIAL_VERSION 4u /* 3: solver.maxEvaluations; 4: the JONSWAP sea's parameters */
 
 static void takeSnapshot(Instance *I, Snapshot *s)
 {
@@ -1198,7 +1198,10 @@ static bool sameDef(const fc_ModelDef *a, const fc_ModelDef *b)
            a->initialHeave == b->initialHeave && a->initialRoll == b->initialRoll &&
            a->initialPitch == b->initialPitch && a->wavesHeight == b->wavesHeight &&
            a->wavesLength == b->wavesLength && a->wavesDirection == b->wavesDirection &&
-           a->wavesPhase == b->wavesPhase && a->excluded == b->excluded && a->maxEvaluations == b->maxEvaluations;
+           a->wavesPhase == b->wavesPhase && a->excluded == b->excluded && a->maxEvaluations == b->maxEvaluations &&
+           a->wavesSpectrum == b->wavesSpectrum && a->wavesSignificantHeight == b->wavesSignificantHeight &&
+           a->wavesPeakPeriod == b->wavesPeakPeriod && a->wavesGamma == b->wavesGamma &&
+           a->wavesComponents == b->wavesComponents && a->wavesSeed == b->wavesSeed;
 }
 
 static fmi2Status restoreSnapshot(Instance *I, const Snapshot *s)
@@ -1396,6 +1399,12 @@ static void writeSnapshot(Writer *w, const Snapshot *s)
                          d->wavesHeight, d->wavesLength, d->wavesDirection, d->wavesPhase};
     for (size_t i = 0; i < sizeof dv / sizeof dv[0]; i++) putF64(w, dv[i]);
     putI64(w, d->maxEvaluations);
+    putI32(w, d->wavesSpectrum);
+    putF64(w, d->wavesSignificantHeight);
+    putF64(w, d->wavesPeakPeriod);
+    putF64(w, d->wavesGamma);
+    putI32(w, d->wavesComponents);
+    putI32(w, d->wavesSeed);
     writeInputs(w, &s->in);
     putF64(w, s->startTime);
     putF64(w, s->time);
@@ -1506,6 +1515,12 @@ static bool readSnapshot(Reader *r, Snapshot *s)
     for (size_t i = 0; i < sizeof dv / sizeof dv[0]; i++) *dv[i] = getF64(r);
     const int64_t budget = getI64(r);
     d->maxEvaluations = budget >= 0 && budget <= INT32_MAX ? (long)budget : -1; /* -1: refused by validValues */
+    d->wavesSpectrum = getI32(r);
+    d->wavesSignificantHeight = getF64(r);
+    d->wavesPeakPeriod = getF64(r);
+    d->wavesGamma = getF64(r);
+    d->wavesComponents = getI32(r);
+    d->wavesSeed = getI32(r);
     readInputs(r, &s->in);
     s->startTime = getF64(r);
     s->time = getF64(r);

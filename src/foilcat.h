@@ -298,6 +298,13 @@ typedef struct {
     fc_Logger logger;
     long maxEvaluations;    /* work budget: right-hand-side evaluations per fc_ModelAdvance (each
                                solver step takes at least one), FC_DEFAULT_MAX_EVALUATIONS */
+    /* an irregular sea instead of the regular wave (waves.h, docs/model.md#irregular-seas) */
+    int wavesSpectrum;             /* 0 regular (wavesHeight), 1 JONSWAP */
+    double wavesSignificantHeight; /* Hs [m], 0 = calm */
+    double wavesPeakPeriod;        /* Tp [s] */
+    double wavesGamma;             /* peak enhancement [-] */
+    int wavesComponents;           /* first-order components */
+    int wavesSeed;                 /* seed of their random phases */
 } fc_ModelDef;
 
 /* The default work budget per fc_ModelAdvance (one communication step): far
@@ -338,6 +345,7 @@ typedef struct {
     double gravity; /* the configuration's g [m/s^2] */
     double draft;   /* the configuration's draft T of the bare hull [m] */
     double zRest;   /* z of G floating at rest (static equilibrium) [m] */
+    double waveElevation; /* the incident waves' elevation at G's horizontal position [m] */
     /* from wettedSurface to wrench: what the right-hand side computes
      * (fc_ModelOutputs; fc_ModelStateOutputs leaves them) */
     double wettedSurface;      /* [m^2] */

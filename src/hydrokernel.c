@@ -55,6 +55,12 @@ typedef struct {
     fc_v4 om, rho, depth, amp1, kp, op; /* finite depth: a omega / (k sinh kd), 2 k phi2, 2 omega phi2 */
     fc_v4 cosMu, sinMu, omt, phase, curv, etaMin, etaMax; /* the bounds (earth frame) */
     bool deep;
+    /* an irregular sea (n > 0 components, waves.h): the distance along mu
+     * s = S . r + S0, component j's a_j e^{i th_j} = C_j e^{i k0 s} (e^{i dk s})^j
+     * with C_j = a_j e^{i (phase_j - omega_j t)}, and e^{k_j z'} = e^{k0 z'} (e^{dk z'})^j */
+    int n;
+    fc_v4 S[3], S0, k0, dk, rg;
+    double Cr[FC_WAVES_MAX_COMPONENTS], Ci[FC_WAVES_MAX_COMPONENTS], omj[FC_WAVES_MAX_COMPONENTS];
 } WaveK;
 
 /* everything one evaluation needs */
@@ -91,6 +97,67 @@ static void waveConstants(const fc_Waves *w, double rho, double t, const double 
     k->cosMu = fc_set1(w->cosMu), k->sinMu = fc_set1(w->sinMu), k->omt = fc_set1(omt), k->phase = fc_set1(w->phase);
     k->curv = fc_set1(0.5 * w->curvature), k->etaMin = fc_set1(w->etaMin), k->etaMax = fc_set1(w->etaMax);
     k->deep = w->deep;
+    k->n = w->ncomp;
+    if (k->n > 0) {
+        for (int j = 0; j < 3; j++) k->S[j] = fc_set1(w->cosMu * R[0][j] + w->sinMu * R[1][j]);
+        k->S0 = fc_set1(w->cosMu * X[0] + w->sinMu * X[1]);
+        k->k0 = fc_set1(w->k0), k->dk = fc_set1(w->dk), k->rg = fc_set1(rho * w->g);
+        for (int j = 0; j < k->n; j += 4) { /* the kernels' sine and cosine: the same bits on every machine */
+            fc_v4 ps, s, c;
+            for (int l = 0; l < 4; l++) {
+                const int i = j + l < k->n ? j + l : k->n - 1;
+                ps[l] = w->cph[i] - w->com[i] * t;
+            }
+            fc_sincos(ps, &s, &c);
+            for (int l = 0; l < 4 && j + l < k->n; l++) {
+                k->Cr[j + l] = w->ca[j + l] * c[l];
+                k->Ci[j + l] = w->ca[j + l] * s[l];
+                k->omj[j + l] = w->com[j + l];
+            }
+        }
+    }
+}
+
+/* The elevation and its derivative along mu at distances s of an irregular
+ * sea; cr, ci (when not NULL) receive a_j cos th_j and a_j sin th_j. */
+INLINE void irregularEta(const WaveK *w, fc_v4 s, fc_v4 *eta, fc_v4 *slope, fc_v4 *cr, fc_v4 *ci)
+{
+    fc_v4 sb, cb, sd, cd;
+    fc_sincos(w->k0 * s, &sb, &cb);
+    fc_sincos(w->dk * s, &sd, &cd);
+    fc_v4 el = fc_set1(0.0), sl = fc_set1(0.0), k = w->k0;
+    for (int j = 0; j < w->n; j++) {
+        const fc_v4 Cr = fc_set1(w->Cr[j]), Ci = fc_set1(w->Ci[j]);
+        const fc_v4 r = Cr * cb - Ci * sb, i = Cr * sb + Ci * cb;
+        el += r;
+        if (slope) sl -= k * i, k += w->dk;
+        if (cr) cr[j] = r, ci[j] = i;
+        const fc_v4 nc = cb * cd - sb * sd, ns = sb * cd + cb * sd;
+        cb = nc, sb = ns;
+    }
+    *eta = el;
+    if (slope) *slope = sl;
+}
+
+/* The elevation and dynamic pressure of an irregular sea at points of
+ * earth elevation z and distance s along mu (waves.h). */
+INLINE void irregularAt(const WaveK *w, fc_v4 s, fc_v4 z, fc_v4 *eta, fc_v4 *q)
+{
+    fc_v4 cr[FC_WAVES_MAX_COMPONENTS], ci[FC_WAVES_MAX_COMPONENTS], el;
+    irregularEta(w, s, &el, NULL, cr, ci);
+    *eta = el;
+    const fc_v4 zs = z - el; /* Wheeler */
+    fc_v4 E = fc_exp(w->k0 * zs);
+    const fc_v4 Er = fc_exp(w->dk * zs);
+    fc_v4 hor = fc_set1(0.0), ver = fc_set1(0.0), pt = fc_set1(0.0);
+    for (int j = 0; j < w->n; j++) {
+        const fc_v4 om = fc_set1(w->omj[j]), er = E * cr[j];
+        hor += om * er;
+        ver += om * (E * ci[j]);
+        pt += er;
+        E *= Er;
+    }
+    *q = w->rg * pt - fc_set1(0.5) * w->rho * (hor * hor + ver * ver);
 }
 
 /* what one evaluation sums: vector partial sums (lane by lane) of the
@@ -112,6 +179,10 @@ INLINE void waveAt(const WaveK *w, fc_v4 rx, fc_v4 ry, fc_v4 rz, fc_v4 *zE, fc_v
     fc_v4 th = (w->P[0] * rx + w->P[1] * ry + w->P[2] * rz) + w->P0;
     fc_v4 z = (w->Zc[0] * rx + w->Zc[1] * ry + w->Zc[2] * rz) + w->Z0;
     *zE = z;
+    if (w->n > 0) {
+        irregularAt(w, (w->S[0] * rx + w->S[1] * ry + w->S[2] * rz) + w->S0, z, eta, q);
+        return;
+    }
     fc_v4 s1, c1;
     fc_sincos(th, &s1, &c1);
     fc_v4 c2 = c1 * c1 - s1 * s1;
@@ -140,12 +211,17 @@ INLINE void waveAt(const WaveK *w, fc_v4 rx, fc_v4 ry, fc_v4 rz, fc_v4 *zE, fc_v
 INLINE void waveBounds(const WaveK *w, fc_v4 cx, fc_v4 cy, fc_v4 ex, fc_v4 ey, fc_v4 *lo, fc_v4 *hi)
 {
     const fc_v4 k = w->k, a = w->a, e2 = w->eta2, cm = w->cosMu, sm = w->sinMu;
-    fc_v4 th = (k * (cx * cm + cy * sm) - w->omt) + w->phase;
-    fc_v4 s1, c1;
-    fc_sincos(th, &s1, &c1);
-    fc_v4 s2 = fc_set1(2.0) * s1 * c1, c2 = c1 * c1 - s1 * s1;
-    fc_v4 el = a * c1 + e2 * c2;
-    fc_v4 dth = k * (-a * s1 - fc_set1(2.0) * e2 * s2); /* d eta / d (distance along mu) */
+    fc_v4 el, dth; /* the elevation at the centre, d eta / d (distance along mu) */
+    if (w->n > 0) {
+        irregularEta(w, cx * cm + cy * sm, &el, &dth, NULL, NULL);
+    } else {
+        fc_v4 th = (k * (cx * cm + cy * sm) - w->omt) + w->phase;
+        fc_v4 s1, c1;
+        fc_sincos(th, &s1, &c1);
+        fc_v4 s2 = fc_set1(2.0) * s1 * c1, c2 = c1 * c1 - s1 * s1;
+        el = a * c1 + e2 * c2;
+        dth = k * (-a * s1 - fc_set1(2.0) * e2 * s2);
+    }
     fc_v4 lin = fc_abs(dth * cm) * ex + fc_abs(dth * sm) * ey;
     fc_v4 quad = w->curv * (ex * ex + ey * ey);
     const fc_v4 margin = fc_set1(1e-9);

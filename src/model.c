@@ -57,6 +57,10 @@ fc_ModelDef fc_DefaultModelDef(void)
     d.propulsionMode = FC_PROPULSION_PRESCRIBED_SPEED;
     d.initialSpeed = 5.0;
     d.wavesLength = 13.45;
+    d.wavesPeakPeriod = 3.5;
+    d.wavesGamma = 3.3;
+    d.wavesComponents = 30;
+    d.wavesSeed = 1;
     return d;
 }
 
@@ -313,6 +317,38 @@ static bool checkDef(const fc_ModelDef *d, char *err, size_t errSize)
     return true;
 }
 
+/* The sea of the parameters: the regular wave (waves.spectrum 0) or a
+ * JONSWAP sea (1), the other's height left at zero. */
+static bool seaFrom(const fc_ModelDef *def, const fc_Config *cfg, fc_Waves *waves, char *err, size_t errSize)
+{
+    if (def->wavesSpectrum == 1) {
+        if (def->wavesHeight != 0.0) {
+            fc_SetError(err, errSize, "waves: waves.height %g m is for the regular wave; a JONSWAP sea "
+                                      "(waves.spectrum 1) takes waves.significantHeight", def->wavesHeight);
+            return false;
+        }
+        return fc_WavesIrregular(waves, def->wavesSignificantHeight, def->wavesPeakPeriod, def->wavesGamma,
+                                 def->wavesComponents, (uint64_t)(unsigned)def->wavesSeed, def->wavesDirection,
+                                 cfg->env.waterDepth, cfg->env.gravity, err, errSize);
+    }
+    if (def->wavesSpectrum != 0) {
+        fc_SetError(err, errSize, "waves: waves.spectrum %d is neither 0 (regular) nor 1 (JONSWAP)", def->wavesSpectrum);
+        return false;
+    }
+    if (def->wavesSignificantHeight != 0.0) {
+        fc_SetError(err, errSize, "waves: waves.significantHeight %g m is for a JONSWAP sea; set waves.spectrum 1",
+                    def->wavesSignificantHeight);
+        return false;
+    }
+    if (!fc_WavesInit(waves, def->wavesHeight, def->wavesLength, def->wavesDirection, def->wavesPhase,
+                      cfg->env.waterDepth, cfg->env.gravity)) {
+        fc_SetError(err, errSize, "waves: height %g m and length %g m are not a regular wave below the breaking limit",
+                    def->wavesHeight, def->wavesLength);
+        return false;
+    }
+    return true;
+}
+
 fc_Model *fc_ModelCreate(const fc_Config *cfg, const fc_Hull *hull, const fc_ModelDef *def, const fc_Inputs *in,
                          double t0, char *err, size_t errSize)
 {
@@ -331,12 +367,7 @@ fc_Model *fc_ModelCreate(const fc_Config *cfg, const fc_Hull *hull, const fc_Mod
         return NULL;
     }
     fc_Waves waves;
-    if (!fc_WavesInit(&waves, def->wavesHeight, def->wavesLength, def->wavesDirection, def->wavesPhase,
-                      cfg->env.waterDepth, cfg->env.gravity)) {
-        fc_SetError(err, errSize, "waves: height %g m and length %g m are not a regular wave below the breaking limit",
-                    def->wavesHeight, def->wavesLength);
-        return NULL;
-    }
+    if (!seaFrom(def, cfg, &waves, err, errSize)) return NULL;
     if (waves.active && !hull) {
         fc_SetError(err, errSize, "%s: waves need a hull mesh for their Froude-Krylov force", cfg->source);
         return NULL;
@@ -515,6 +546,7 @@ void fc_ModelStateOutputs(const fc_Model *m, fc_Outputs *out)
     out->gravity = m->cfg.env.gravity;
     out->draft = m->cfg.draft;
     out->zRest = m->zEq;
+    out->waveElevation = fc_WaveElevation(&m->waves, m->y[0], m->y[1], m->t);
     out->rhsCount = m->rhsCount;
     out->stepCount = m->stepOffset + fc_IntegratorSteps(m->integrator);
 }

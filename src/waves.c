@@ -1,6 +1,7 @@
 /* foilcat: regular second-order Stokes waves (H 39-40, docs/model.md#waves). */
 #include <math.h>
 #include <stddef.h>
+#include <stdio.h>
 
 #include "waves.h"
 
@@ -45,6 +46,99 @@ bool fc_WavesInit(fc_Waves *w, double height, double length, double direction, d
     return true;
 }
 
+/* ------------------------------------------------------- irregular seas */
+
+double fc_Jonswap(double omega, double hs, double tp, double gamma)
+{
+    if (!(omega > 0.0)) return 0.0;
+    const double wp = 2.0 * PI / tp, r = wp / omega, r4 = r * r * r * r;
+    const double pm = 0.3125 * hs * hs * wp * wp * wp * wp / (omega * omega * omega * omega * omega) * exp(-1.25 * r4);
+    const double sigma = omega <= wp ? 0.07 : 0.09, x = (omega - wp) / (sigma * wp);
+    return (1.0 - 0.287 * log(gamma)) * pm * pow(gamma, exp(-0.5 * x * x));
+}
+
+void fc_WavesComponents(double hs, double tp, double gamma, int n, double g, double *k0, double *dk, double *a,
+                        double *omega)
+{
+    const double wp = 2.0 * PI / tp, klo = 0.25 * wp * wp / g, khi = 9.0 * wp * wp / g;
+    *dk = (khi - klo) / n;
+    *k0 = klo + 0.5 * *dk;
+    for (int j = 0; j < n; j++) {
+        omega[j] = sqrt(g * (*k0 + j * *dk));
+        /* the energy of the interval: the spectrum over its frequencies, midpoint rule on 32 parts */
+        const double w0 = sqrt(g * (klo + j * *dk)), w1 = sqrt(g * (klo + (j + 1) * *dk)), h = (w1 - w0) / 32;
+        double e = 0.0;
+        for (int i = 0; i < 32; i++) e += fc_Jonswap(w0 + (i + 0.5) * h, hs, tp, gamma);
+        a[j] = sqrt(2.0 * e * h);
+    }
+}
+
+/* splitmix64 (Steele, Lea and Flood 2014): the state advances by a fixed odd
+ * constant, the output is a bijective mix of it */
+static uint64_t splitmix64(uint64_t *state)
+{
+    uint64_t z = (*state += 0x9e3779b97f4a7c15ULL);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    return z ^ (z >> 31);
+}
+
+bool fc_WavesIrregular(fc_Waves *w, double hs, double tp, double gamma, int n, uint64_t seed, double direction,
+                       double depth, double g, char *err, size_t errSize)
+{
+    *w = (fc_Waves){0};
+    if (!(hs >= 0.0) || !isfinite(hs) || !(tp > 0.0) || !isfinite(tp) || !(gamma >= 1.0 && gamma <= 7.0) ||
+        !isfinite(direction) || !(g > 0.0) || n < 1 || n > FC_WAVES_MAX_COMPONENTS) {
+        snprintf(err, errSize,
+                 "waves: a JONSWAP sea needs waves.significantHeight >= 0, waves.peakPeriod > 0, waves.gamma in "
+                 "1..7 and 1..%d waves.components (got %g m, %g s, %g, %d)",
+                 FC_WAVES_MAX_COMPONENTS, hs, tp, gamma, n);
+        return false;
+    }
+    if (hs == 0.0) return true;
+    w->active = true;
+    w->deep = true;
+    w->g = g;
+    w->ncomp = n;
+    w->cosMu = cos(direction);
+    w->sinMu = sin(direction);
+    fc_WavesComponents(hs, tp, gamma, n, g, &w->k0, &w->dk, w->ca, w->com);
+    if (depth > 0.0 && !(w->k0 * depth > DEEP_KD)) {
+        snprintf(err, errSize,
+                 "waves: irregular seas are modelled in deep water (k d > %g for every component): water depth %g m "
+                 "is too shallow for a peak period of %g s (use environment/waterDepth 0, or at least %g m)",
+                 DEEP_KD, depth, tp, DEEP_KD / w->k0);
+        *w = (fc_Waves){0};
+        return false;
+    }
+    uint64_t state = seed;
+    double sum = 0.0, curv = 0.0;
+    for (int j = 0; j < n; j++) {
+        w->cph[j] = 2.0 * PI * (double)(splitmix64(&state) >> 11) * 0x1p-53;
+        sum += w->ca[j];
+        curv += w->ca[j] * (w->k0 + j * w->dk) * (w->k0 + j * w->dk);
+    }
+    w->etaMax = sum;
+    w->etaMin = -sum;
+    w->curvature = curv;
+    return true;
+}
+
+/* the phase of component j at (x, y, t) */
+static double phaseOf(const fc_Waves *w, int j, double x, double y, double t)
+{
+    return (w->k0 + j * w->dk) * (x * w->cosMu + y * w->sinMu) - w->com[j] * t + w->cph[j];
+}
+
+static double irregularElevation(const fc_Waves *w, double x, double y, double t)
+{
+    double eta = 0.0;
+    for (int j = 0; j < w->ncomp; j++) eta += w->ca[j] * cos(phaseOf(w, j, x, y, t));
+    return eta;
+}
+
+/* ---------------------------------------------------------- regular waves */
+
 static double theta(const fc_Waves *w, double x, double y, double t)
 {
     return w->k * (x * w->cosMu + y * w->sinMu) - w->omega * t + w->phase;
@@ -53,6 +147,7 @@ static double theta(const fc_Waves *w, double x, double y, double t)
 double fc_WaveElevation(const fc_Waves *w, double x, double y, double t)
 {
     if (!w->active) return 0.0;
+    if (w->ncomp > 0) return irregularElevation(w, x, y, t);
     double th = theta(w, x, y, t);
     return w->a * cos(th) + w->eta2 * cos(2.0 * th);
 }
@@ -68,6 +163,22 @@ typedef struct {
 static bool kinematics(const fc_Waves *w, double x, double y, double z, double t, Kinematics *out, double *etaOut,
                        bool extend)
 {
+    if (w->ncomp > 0) { /* deep water, every component stretched by the whole elevation */
+        const double eta = irregularElevation(w, x, y, t);
+        if (etaOut) *etaOut = eta;
+        if (z > eta && !extend) return false;
+        const double zs = z - eta;
+        double hor = 0.0, ver = 0.0, dt = 0.0;
+        for (int j = 0; j < w->ncomp; j++) {
+            const double k = w->k0 + j * w->dk, th = phaseOf(w, j, x, y, t), e = w->ca[j] * exp(k * zs);
+            const double c = cos(th), s = sin(th);
+            hor += w->com[j] * e * c;
+            ver += w->com[j] * e * s;
+            dt -= w->g * e * c; /* -a omega^2 / k e^{k z'} cos th, omega^2 = g k */
+        }
+        out->horizontal = hor, out->vertical = ver, out->dt = dt;
+        return true;
+    }
     double th = theta(w, x, y, t);
     double s1 = sin(th), c1 = cos(th);
     double s2 = 2.0 * s1 * c1, c2 = c1 * c1 - s1 * s1; /* sin 2th, cos 2th */

@@ -17,6 +17,18 @@
 #define FC_WAVES_H
 
 #include <stdbool.h>
+#include <stddef.h>
+#include <stdint.h>
+
+/* Irregular seas (docs/model.md#irregular-seas): long-crested, a linear
+ * superposition of first-order deep-water components along the same
+ * direction mu, component j of amplitude a_j, wavenumber k_j = k0 + j dk
+ * (equally spaced), omega_j = sqrt(g k_j) and a random phase:
+ *   eta = sum a_j cos th_j,  th_j = k_j (x cos mu + y sin mu) - omega_j t + phase_j,
+ *   Phi = sum (a_j omega_j / k_j) e^{k_j z'} sin th_j,  z' = z - eta (Wheeler),
+ * so that the dynamic pressure is
+ *   q = rho g sum a_j e^{k_j z'} cos th_j - rho / 2 |grad Phi|^2. */
+#define FC_WAVES_MAX_COMPONENTS 256
 
 typedef struct {
     bool active;  /* false: calm water, everything below is zero */
@@ -31,8 +43,42 @@ typedef struct {
     double etaMin, etaMax; /* bounds of the elevation over space and time [m] */
     double curvature;      /* bound of |d2 eta / ds2| along any horizontal direction, any time: the sum
                               over the elevation's components of amplitude times wavenumber squared
-                              (a k^2 + |eta2| (2k)^2) [1/m] */
+                              (a k^2 + |eta2| (2k)^2, or sum a_j k_j^2) [1/m] */
+    /* an irregular sea (fc_WavesIrregular): ncomp > 0 components replace the
+     * regular wave (a, k, omega, eta2 and phase unused) */
+    int ncomp;
+    double k0, dk;                          /* k_j = k0 + j dk [rad/m] */
+    double g;                               /* [m/s^2] */
+    double ca[FC_WAVES_MAX_COMPONENTS];     /* a_j [m] */
+    double com[FC_WAVES_MAX_COMPONENTS];    /* omega_j [rad/s] */
+    double cph[FC_WAVES_MAX_COMPONENTS];    /* phase_j [rad] */
 } fc_Waves;
+
+/* The JONSWAP spectrum in the form of DNV-RP-C205 (3.5.5): with
+ * omega_p = 2 pi / Tp,
+ *   S(omega) = A (5/16) Hs^2 omega_p^4 omega^-5 exp(-5/4 (omega / omega_p)^-4)
+ *              gamma^exp(-(omega - omega_p)^2 / (2 sigma^2 omega_p^2)),
+ * sigma = 0.07 below the peak and 0.09 above, A = 1 - 0.287 ln gamma
+ * (so that m0 = Hs^2 / 16 to within 1-2 % for gamma 1-7) [m^2 s/rad]. */
+double fc_Jonswap(double omega, double hs, double tp, double gamma);
+
+/* The discretisation of fc_WavesIrregular: n components whose wavenumbers
+ * split [k_lo, k_hi] = [(0.5 omega_p)^2, (3 omega_p)^2] / g into n equal
+ * intervals, k_j at their midpoints, omega_j = sqrt(g k_j), a_j = sqrt(2 E_j)
+ * with E_j the integral of S(omega) over the interval's frequencies (the
+ * midpoint rule on 32 parts): the energy of the interval; the tail above
+ * 3 omega_p (about 1 % of m0) is left out. */
+void fc_WavesComponents(double hs, double tp, double gamma, int n, double g, double *k0, double *dk, double *a,
+                        double *omega);
+
+/* An irregular JONSWAP sea: significant height hs [m] (0: calm water),
+ * peak period tp [s], peak enhancement gamma (1-7), n components (1 ..
+ * FC_WAVES_MAX_COMPONENTS), their phases drawn from `seed` by splitmix64
+ * (the same seed, the same sea, bit for bit), travelling to `direction`
+ * [rad], in deep water (depth <= 0, or k d > 20 for every component).
+ * False with a message for anything else. */
+bool fc_WavesIrregular(fc_Waves *w, double hs, double tp, double gamma, int n, uint64_t seed, double direction,
+                       double depth, double g, char *err, size_t errSize);
 
 /* height H [m], length lambda [m], direction mu [rad], phase [rad], depth
  * [m] (<= 0: infinite), g [m/s^2]. A height of 0 gives calm water. Returns

@@ -219,15 +219,16 @@ static void caseBudget(Ctx *x)
 }
 
 /* Offset of y[0] of the model in a serialized state (fmu/fmu.c,
- * writeSnapshot, version 3): the header (24), the state and the name's
+ * writeSnapshot, version 4): the header (24), the state and the name's
  * length (8), the name, the parameters (3 ints, 2 doubles, 5 ints, 9
- * doubles, the budget), the inputs (10 doubles), 4 times, 3 flags, the
- * model's time. The test checks it against position.x and velocity.u. */
+ * doubles, the budget, the sea's int, 3 doubles, 2 ints), the inputs (10
+ * doubles), 4 times, 3 flags, the model's time. The test checks it against
+ * position.x and velocity.u. */
 static size_t offsetOfY(const fmi2Byte *blob)
 {
     uint32_t len;
     memcpy(&len, blob + 28, 4);
-    return 32 + len + 3 * 4 + 2 * 8 + 5 * 4 + 9 * 8 + 8 + 10 * 8 + 4 * 8 + 3 * 4 + 8;
+    return 32 + len + 3 * 4 + 2 * 8 + 5 * 4 + 9 * 8 + 8 + 4 + 3 * 8 + 2 * 4 + 10 * 8 + 4 * 8 + 3 * 4 + 8;
 }
 
 static double readF64(const fmi2Byte *p)

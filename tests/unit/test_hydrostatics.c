@@ -495,16 +495,18 @@ static void testAgainstFacetByFacet(fc_TestCounts *c)
     fc_Config cfg;
     fc_Hull *h = defaultHull(c, &cfg);
     if (!h) return;
-    fc_Waves w[4];
+    fc_Waves w[5];
+    char err[256];
     w[0] = (fc_Waves){0};
     CHECK_TRUE(c, fc_WavesInit(&w[1], 0.538, 13.45, 0.785398, 0.3, 0.0, G), "paper's wave");
     CHECK_TRUE(c, fc_WavesInit(&w[2], 0.4, 4.0, 1.7, -1.0, 0.0, G), "steep short wave");
     CHECK_TRUE(c, fc_WavesInit(&w[3], 0.3, 20.0, -2.5, 2.0, 3.0, G), "shallow-water wave");
-    const char *name[4] = {"calm", "paper's wave", "short steep wave", "shallow water"};
+    CHECK_TRUE(c, fc_WavesIrregular(&w[4], 0.6, 3.5, 3.3, 30, 7, 0.6, 0.0, G, err, sizeof err), "JONSWAP sea: %s", err);
+    const char *name[5] = {"calm", "paper's wave", "short steep wave", "shallow water", "JONSWAP sea"};
     fc_HydroWorkspace *ws = fc_HydroWorkspaceCreate(h), *ws2 = fc_HydroWorkspaceCreate(h);
     const double scale = RHO * G * h->volume, mscale = scale * 13.45;
     unsigned seed = 12345;
-    for (int k = 0; k < 4; k++) {
+    for (int k = 0; k < 5; k++) {
         double worst = 0.0, worstArea = 0.0;
         int identical = 1;
         for (int i = 0; i < 200; i++) {
