@@ -29,6 +29,8 @@ target_include_directories(foilcat_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # not align its stack for AVX registers.
 set(FC_KERNEL_OPTIONS -O3 -ffp-contract=off -Wno-psabi)
 set_source_files_properties(hydrokernel.c PROPERTIES COMPILE_OPTIONS "${FC_KERNEL_OPTIONS}")
+# waves.c sums an irregular sea's components four at a time with simd.h
+set_source_files_properties(waves.c PROPERTIES COMPILE_OPTIONS "${FC_KERNEL_OPTIONS}")
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$" AND NOT WIN32)
   target_sources(foilcat_model PRIVATE hydrokernel_avx2.c)
   set_source_files_properties(hydrokernel_avx2.c PROPERTIES COMPILE_OPTIONS "${FC_KERNEL_OPTIONS};-mavx2")

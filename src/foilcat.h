@@ -353,6 +353,8 @@ typedef struct {
     double thrust;             /* [N] */
     double apparentWindSpeed;  /* [m/s] */
     double apparentWindAngle;  /* [rad] */
+    double ventilated;         /* lifting surfaces meant to run submerged (T-foils, L-foil tips) with a strip
+                                  reaching the surface: at risk of ventilating [-] */
     fc_Wrench wrench[FC_WRENCH_COUNT];
     long rhsCount;  /* right-hand-side evaluations since creation */
     long stepCount; /* internal solver steps since creation */

@@ -58,8 +58,8 @@ typedef struct {
     /* an irregular sea (n > 0 components, waves.h): the distance along mu
      * s = S . r + S0, component j's a_j e^{i th_j} = C_j e^{i k0 s} (e^{i dk s})^j
      * with C_j = a_j e^{i (phase_j - omega_j t)}, and e^{k_j z'} = e^{k0 z'} (e^{dk z'})^j */
-    int n;
-    fc_v4 S[3], S0, k0, dk, rg;
+    int n, nlow;
+    fc_v4 S[3], S0, k0, dk, rg, curvLow, ampHigh;
     double Cr[FC_WAVES_MAX_COMPONENTS], Ci[FC_WAVES_MAX_COMPONENTS], omj[FC_WAVES_MAX_COMPONENTS];
 } WaveK;
 
@@ -102,6 +102,7 @@ static void waveConstants(const fc_Waves *w, double rho, double t, const double 
         for (int j = 0; j < 3; j++) k->S[j] = fc_set1(w->cosMu * R[0][j] + w->sinMu * R[1][j]);
         k->S0 = fc_set1(w->cosMu * X[0] + w->sinMu * X[1]);
         k->k0 = fc_set1(w->k0), k->dk = fc_set1(w->dk), k->rg = fc_set1(rho * w->g);
+        k->nlow = w->nlow, k->curvLow = fc_set1(0.5 * w->curvLow), k->ampHigh = fc_set1(w->ampHigh);
         for (int j = 0; j < k->n; j += 4) { /* the kernels' sine and cosine: the same bits on every machine */
             fc_v4 ps, s, c;
             for (int l = 0; l < 4; l++) {
@@ -119,44 +120,71 @@ static void waveConstants(const fc_Waves *w, double rho, double t, const double 
 }
 
 /* The elevation and its derivative along mu at distances s of an irregular
- * sea; cr, ci (when not NULL) receive a_j cos th_j and a_j sin th_j. */
-INLINE void irregularEta(const WaveK *w, fc_v4 s, fc_v4 *eta, fc_v4 *slope, fc_v4 *cr, fc_v4 *ci)
+ * sea; cr, ci (when not NULL) receive a_j cos th_j and a_j sin th_j. Two
+ * recurrences (even and odd components, each stepping by e^{2 i dk s}) and
+ * two sums each, so that the chains of dependent operations are half as
+ * long. */
+INLINE void irregularEta(const WaveK *w, fc_v4 s, fc_v4 *eta, fc_v4 *slope, fc_v4 *cr, fc_v4 *ci, fc_v4 *etaLow,
+                         fc_v4 *slopeLow)
 {
     fc_v4 sb, cb, sd, cd;
     fc_sincos(w->k0 * s, &sb, &cb);
     fc_sincos(w->dk * s, &sd, &cd);
-    fc_v4 el = fc_set1(0.0), sl = fc_set1(0.0), k = w->k0;
-    for (int j = 0; j < w->n; j++) {
-        const fc_v4 Cr = fc_set1(w->Cr[j]), Ci = fc_set1(w->Ci[j]);
-        const fc_v4 r = Cr * cb - Ci * sb, i = Cr * sb + Ci * cb;
-        el += r;
-        if (slope) sl -= k * i, k += w->dk;
-        if (cr) cr[j] = r, ci[j] = i;
-        const fc_v4 nc = cb * cd - sb * sd, ns = sb * cd + cb * sd;
-        cb = nc, sb = ns;
+    fc_v4 c0 = cb, s0 = sb, c1 = cb * cd - sb * sd, s1 = sb * cd + cb * sd;
+    const fc_v4 c2 = cd * cd - sd * sd, s2 = fc_set1(2.0) * sd * cd, zero = fc_set1(0.0);
+    fc_v4 el0 = zero, el1 = zero, sl0 = zero, sl1 = zero, k0 = w->k0, k1 = w->k0 + w->dk;
+    fc_v4 eL0 = zero, eL1 = zero, gL0 = zero, gL1 = zero; /* the components below nlow */
+    const fc_v4 dk2 = fc_set1(2.0) * w->dk;
+    for (int j = 0; j < w->n; j += 2) {
+        const fc_v4 Cr0 = fc_set1(w->Cr[j]), Ci0 = fc_set1(w->Ci[j]);
+        const fc_v4 r0 = Cr0 * c0 - Ci0 * s0, i0 = Cr0 * s0 + Ci0 * c0;
+        el0 += r0;
+        if (cr) cr[j] = r0, ci[j] = i0;
+        if (slope) {
+            const fc_v4 g0 = k0 * i0;
+            sl0 -= g0, k0 += dk2;
+            if (j < w->nlow) eL0 += r0, gL0 -= g0;
+        }
+        if (j + 1 < w->n) {
+            const fc_v4 Cr1 = fc_set1(w->Cr[j + 1]), Ci1 = fc_set1(w->Ci[j + 1]);
+            const fc_v4 r1 = Cr1 * c1 - Ci1 * s1, i1 = Cr1 * s1 + Ci1 * c1;
+            el1 += r1;
+            if (cr) cr[j + 1] = r1, ci[j + 1] = i1;
+            if (slope) {
+                const fc_v4 g1 = k1 * i1;
+                sl1 -= g1, k1 += dk2;
+                if (j + 1 < w->nlow) eL1 += r1, gL1 -= g1;
+            }
+        }
+        const fc_v4 n0 = c0 * c2 - s0 * s2, m0 = s0 * c2 + c0 * s2, n1 = c1 * c2 - s1 * s2, m1 = s1 * c2 + c1 * s2;
+        c0 = n0, s0 = m0, c1 = n1, s1 = m1;
     }
-    *eta = el;
-    if (slope) *slope = sl;
+    *eta = el0 + el1;
+    if (slope) *slope = sl0 + sl1;
+    if (etaLow) *etaLow = eL0 + eL1, *slopeLow = gL0 + gL1;
 }
 
 /* The elevation and dynamic pressure of an irregular sea at points of
  * earth elevation z and distance s along mu (waves.h). */
 INLINE void irregularAt(const WaveK *w, fc_v4 s, fc_v4 z, fc_v4 *eta, fc_v4 *q)
 {
-    fc_v4 cr[FC_WAVES_MAX_COMPONENTS], ci[FC_WAVES_MAX_COMPONENTS], el;
-    irregularEta(w, s, &el, NULL, cr, ci);
+    fc_v4 cr[FC_WAVES_MAX_COMPONENTS + 1], ci[FC_WAVES_MAX_COMPONENTS + 1], el;
+    irregularEta(w, s, &el, NULL, cr, ci, NULL, NULL);
     *eta = el;
-    const fc_v4 zs = z - el; /* Wheeler */
-    fc_v4 E = fc_exp(w->k0 * zs);
-    const fc_v4 Er = fc_exp(w->dk * zs);
-    fc_v4 hor = fc_set1(0.0), ver = fc_set1(0.0), pt = fc_set1(0.0);
-    for (int j = 0; j < w->n; j++) {
-        const fc_v4 om = fc_set1(w->omj[j]), er = E * cr[j];
-        hor += om * er;
-        ver += om * (E * ci[j]);
-        pt += er;
-        E *= Er;
+    const fc_v4 zs = z - el, zero = fc_set1(0.0); /* Wheeler */
+    const fc_v4 Er = fc_exp(w->dk * zs), Er2 = Er * Er;
+    fc_v4 E0 = fc_exp(w->k0 * zs), E1 = E0 * Er;
+    fc_v4 h0 = zero, h1 = zero, v0 = zero, v1 = zero, p0 = zero, p1 = zero;
+    cr[w->n] = ci[w->n] = zero; /* an odd count's last pair */
+    for (int j = 0; j < w->n; j += 2) {
+        const fc_v4 om0 = fc_set1(w->omj[j]), om1 = fc_set1(j + 1 < w->n ? w->omj[j + 1] : 0.0);
+        const fc_v4 e0 = E0 * cr[j], e1 = E1 * cr[j + 1];
+        h0 += om0 * e0, h1 += om1 * e1;
+        v0 += om0 * (E0 * ci[j]), v1 += om1 * (E1 * ci[j + 1]);
+        p0 += e0, p1 += e1;
+        E0 *= Er2, E1 *= Er2;
     }
+    const fc_v4 hor = h0 + h1, ver = v0 + v1, pt = p0 + p1;
     *q = w->rg * pt - fc_set1(0.5) * w->rho * (hor * hor + ver * ver);
 }
 
@@ -212,8 +240,19 @@ INLINE void waveBounds(const WaveK *w, fc_v4 cx, fc_v4 cy, fc_v4 ex, fc_v4 ey, f
 {
     const fc_v4 k = w->k, a = w->a, e2 = w->eta2, cm = w->cosMu, sm = w->sinMu;
     fc_v4 el, dth; /* the elevation at the centre, d eta / d (distance along mu) */
+    const fc_v4 margin = fc_set1(1e-9);
     if (w->n > 0) {
-        irregularEta(w, cx * cm + cy * sm, &el, &dth, NULL, NULL);
+        fc_v4 elL, dthL;
+        irregularEta(w, cx * cm + cy * sm, &el, &dth, NULL, NULL, &elL, &dthL);
+        /* the tighter of the Taylor bound of all components and that of the
+         * long ones plus the amplitudes of the short ones (waves.h) */
+        const fc_v4 r2 = ex * ex + ey * ey;
+        const fc_v4 lin = fc_abs(dth * cm) * ex + fc_abs(dth * sm) * ey, quad = w->curv * r2;
+        const fc_v4 linL = fc_abs(dthL * cm) * ex + fc_abs(dthL * sm) * ey, quadL = w->curvLow * r2 + w->ampHigh;
+        const fc_v4 lo1 = el - lin - quad, hi1 = el + lin + quad, lo2 = elL - linL - quadL, hi2 = elL + linL + quadL;
+        *lo = fc_max(fc_max(lo1, lo2), w->etaMin) - margin;
+        *hi = fc_min(fc_min(hi1, hi2), w->etaMax) + margin;
+        return;
     } else {
         fc_v4 th = (k * (cx * cm + cy * sm) - w->omt) + w->phase;
         fc_v4 s1, c1;
@@ -224,7 +263,6 @@ INLINE void waveBounds(const WaveK *w, fc_v4 cx, fc_v4 cy, fc_v4 ex, fc_v4 ey, f
     }
     fc_v4 lin = fc_abs(dth * cm) * ex + fc_abs(dth * sm) * ey;
     fc_v4 quad = w->curv * (ex * ex + ey * ey);
-    const fc_v4 margin = fc_set1(1e-9);
     *lo = fc_max(el - lin - quad, w->etaMin) - margin;
     *hi = fc_min(el + lin + quad, w->etaMax) + margin;
 }

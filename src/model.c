@@ -79,6 +79,7 @@ typedef struct {
     double wettedSurface;
     double apparentWindSpeed, apparentWindAngle;
     double wingCommand; /* of the wing trim controller, when on */
+    int ventilated;     /* surfaces meant to run submerged that reach the surface (fc_Outputs) */
 } Evaluation;
 
 /* Why a state is outside the model (the right-hand side's return codes). */
@@ -153,16 +154,21 @@ static int evaluate(const fc_Model *m, double t, const double *y, double *ydot, 
         fc_Wrench r = fc_SurfaceWrench(&m->rudder[j], act[FC_ACT_RUDDER], &k, &m->waves, &m->cfg.env, NULL);
         fc_WrenchAdd(&w[FC_WRENCH_RUDDERS], &r);
         if (m->nfoil > 0) { /* T-rudders (H 25) */
-            fc_Wrench tf = fc_SurfaceWrench(&m->tfoil[j], act[FC_ACT_TFOIL], &k, &m->waves, &m->cfg.env, NULL);
+            double wet = 1.0;
+            fc_Wrench tf = fc_SurfaceWrench(&m->tfoil[j], act[FC_ACT_TFOIL], &k, &m->waves, &m->cfg.env, &wet);
             fc_WrenchAdd(&w[FC_WRENCH_RUDDERS], &tf);
+            ev->ventilated += wet < 1.0;
         }
     }
     for (int j = 0; j < m->nfoil; j++) {
         /* the rake turns the lifting parts; an L-foil's vertical shaft keeps its angle */
         double angle = m->foil[j].axis[2] != 0.0 && m->def.foils == FC_FOILS_L ? 0.0
                                                                               : m->cfg.foil.incidence + act[FC_ACT_RAKE];
-        fc_Wrench f = fc_SurfaceWrench(&m->foil[j], angle, &k, &m->waves, &m->cfg.env, NULL);
+        double wet = 1.0;
+        fc_Wrench f = fc_SurfaceWrench(&m->foil[j], angle, &k, &m->waves, &m->cfg.env, &wet);
         fc_WrenchAdd(&w[FC_WRENCH_FOILS], &f);
+        /* an L-foil's horizontal tip (the V-foils pierce the surface by design) */
+        ev->ventilated += m->def.foils == FC_FOILS_L && m->foil[j].axis[2] == 0.0 && wet < 1.0;
     }
     w[FC_WRENCH_DAMPING] = fc_DampingWrench(m->b1, m->cfg.damping.quadratic,
                                       m->cfg.damping.wettedWeighting ? swRatio : 1.0, &k);
@@ -562,6 +568,7 @@ void fc_ModelOutputs(const fc_Model *m, fc_Outputs *out)
     out->thrust = ev.thrust;
     out->apparentWindSpeed = ev.apparentWindSpeed;
     out->apparentWindAngle = ev.apparentWindAngle;
+    out->ventilated = ev.ventilated;
     memcpy(out->wrench, ev.wrench, sizeof out->wrench);
 }
 

@@ -3,6 +3,7 @@
 #include <stddef.h>
 #include <stdio.h>
 
+#include "simd.h"
 #include "waves.h"
 
 #define PI 3.14159265358979323846
@@ -121,19 +122,46 @@ bool fc_WavesIrregular(fc_Waves *w, double hs, double tp, double gamma, int n, u
     w->etaMax = sum;
     w->etaMin = -sum;
     w->curvature = curv;
+    /* the split of the second bound: the least width for boxes of half-diagonal
+     * 0.5 m, about the size of the hierarchy's leaves on the default hull */
+    double best = HUGE_VAL, low = 0.0, high = sum;
+    for (int j = 0; j <= n; j++) {
+        const double width = 0.5 * low * 0.25 + high;
+        if (width < best) best = width, w->nlow = j, w->curvLow = low, w->ampHigh = high;
+        if (j < n) {
+            const double k = w->k0 + j * w->dk;
+            low += w->ca[j] * k * k, high -= w->ca[j];
+        }
+    }
+    if (w->ampHigh < 0.0) w->ampHigh = 0.0;
     return true;
 }
 
-/* the phase of component j at (x, y, t) */
-static double phaseOf(const fc_Waves *w, int j, double x, double y, double t)
+/* a_j cos th_j and a_j sin th_j of the components at (x, y, t), four
+ * components at a time with the kernels' sine and cosine (simd.h: the same
+ * bits on every platform); the padding lanes up to a multiple of 4 are zero */
+static void irregularPhases(const fc_Waves *w, double x, double y, double t, double *ac, double *as)
 {
-    return (w->k0 + j * w->dk) * (x * w->cosMu + y * w->sinMu) - w->com[j] * t + w->cph[j];
+    const double s = x * w->cosMu + y * w->sinMu;
+    for (int j = 0; j < w->ncomp; j += 4) {
+        fc_v4 th, a;
+        for (int l = 0; l < 4; l++) {
+            const int i = j + l < w->ncomp ? j + l : w->ncomp - 1;
+            th[l] = (w->k0 + i * w->dk) * s - w->com[i] * t + w->cph[i];
+            a[l] = j + l < w->ncomp ? w->ca[i] : 0.0;
+        }
+        fc_v4 sn, cs;
+        fc_sincos(th, &sn, &cs);
+        fc_st(ac + j, a * cs);
+        fc_st(as + j, a * sn);
+    }
 }
 
 static double irregularElevation(const fc_Waves *w, double x, double y, double t)
 {
-    double eta = 0.0;
-    for (int j = 0; j < w->ncomp; j++) eta += w->ca[j] * cos(phaseOf(w, j, x, y, t));
+    double ac[FC_WAVES_MAX_COMPONENTS + 4], as[FC_WAVES_MAX_COMPONENTS + 4], eta = 0.0;
+    irregularPhases(w, x, y, t, ac, as);
+    for (int j = 0; j < w->ncomp; j++) eta += ac[j];
     return eta;
 }
 
@@ -164,19 +192,27 @@ static bool kinematics(const fc_Waves *w, double x, double y, double z, double t
                        bool extend)
 {
     if (w->ncomp > 0) { /* deep water, every component stretched by the whole elevation */
-        const double eta = irregularElevation(w, x, y, t);
+        double ac[FC_WAVES_MAX_COMPONENTS + 4], as[FC_WAVES_MAX_COMPONENTS + 4], eta = 0.0;
+        irregularPhases(w, x, y, t, ac, as);
+        for (int j = 0; j < w->ncomp; j++) eta += ac[j];
         if (etaOut) *etaOut = eta;
         if (z > eta && !extend) return false;
         const double zs = z - eta;
-        double hor = 0.0, ver = 0.0, dt = 0.0;
-        for (int j = 0; j < w->ncomp; j++) {
-            const double k = w->k0 + j * w->dk, th = phaseOf(w, j, x, y, t), e = w->ca[j] * exp(k * zs);
-            const double c = cos(th), s = sin(th);
-            hor += w->com[j] * e * c;
-            ver += w->com[j] * e * s;
-            dt -= w->g * e * c; /* -a omega^2 / k e^{k z'} cos th, omega^2 = g k */
+        fc_v4 hor = fc_set1(0.0), ver = fc_set1(0.0), pc = fc_set1(0.0);
+        for (int j = 0; j < w->ncomp; j += 4) {
+            fc_v4 kz, om;
+            for (int l = 0; l < 4; l++) {
+                const int i = j + l < w->ncomp ? j + l : w->ncomp - 1;
+                kz[l] = (w->k0 + i * w->dk) * zs;
+                om[l] = w->com[i];
+            }
+            const fc_v4 e = fc_exp(kz), c = e * fc_ld(ac + j), sn = e * fc_ld(as + j); /* the padding: zero */
+            hor += om * c;
+            ver += om * sn;
+            pc += c;
         }
-        out->horizontal = hor, out->vertical = ver, out->dt = dt;
+        out->horizontal = fc_hsum(hor), out->vertical = fc_hsum(ver);
+        out->dt = -w->g * fc_hsum(pc); /* -sum a omega^2 / k e^{k z'} cos th, omega^2 = g k */
         return true;
     }
     double th = theta(w, x, y, t);

@@ -52,6 +52,12 @@ typedef struct {
     double ca[FC_WAVES_MAX_COMPONENTS];     /* a_j [m] */
     double com[FC_WAVES_MAX_COMPONENTS];    /* omega_j [rad/s] */
     double cph[FC_WAVES_MAX_COMPONENTS];    /* phase_j [rad] */
+    /* a second bound of the elevation over a box: the components below nlow
+     * by Taylor's theorem (their curvature bound curvLow), those above by
+     * their amplitudes (ampHigh): the short components' curvature would
+     * widen the first bound most (fc_WavesElevationBounds takes the tighter) */
+    int nlow;
+    double curvLow, ampHigh;
 } fc_Waves;
 
 /* The JONSWAP spectrum in the form of DNV-RP-C205 (3.5.5): with

@@ -108,6 +108,7 @@ int main(void)
     one.cosMu = reg.cosMu, one.sinMu = reg.sinMu;
     one.ca[0] = reg.a, one.com[0] = reg.omega, one.cph[0] = reg.phase;
     one.etaMax = reg.a, one.etaMin = -reg.a, one.curvature = reg.a * reg.k * reg.k;
+    one.nlow = 1, one.curvLow = one.curvature, one.ampHigh = 0.0;
     double worst = 0;
     for (int i = 0; i < 100; i++) {
         const double x = 0.7 * i - 30, y = 0.3 * i, z = -0.01 * i, t = 0.37 * i;

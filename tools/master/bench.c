@@ -24,7 +24,7 @@ typedef struct {
     const char *scenario;
     const char *foils, *speed;
     const char *extra[4]; /* the scenario's own options: name, value */
-    const char *sets[2];
+    const char *sets[5];
     int own_run; /* through the scenario's run (its controller and stop); else a plain run */
 } fcm_bench_case;
 
@@ -38,13 +38,17 @@ static const fcm_bench_case fcm_bench_cases[] = {
      {NULL}, 1},
     {"L-foils flying, 10 m/s, 60 s", "straight", "L", "10", {NULL},
      {"foil.controller=true", "tfoil.controller=true"}, 0},
+    {"waves in a JONSWAP sea (the scenario, 30 components, Hs 0.538 m, Tp 2.94 s: the paper's wave's height "
+     "and period)", "waves", NULL, NULL, {NULL},
+     {"waves.spectrum=1", "waves.significantHeight=0.538", "waves.peakPeriod=2.94", "waves.components=30"}, 1},
 };
 #define FCM_NCASE (sizeof fcm_bench_cases / sizeof fcm_bench_cases[0])
 
 /* report groups: "CASE SOLVER" */
 #define FCM_G(c) {c "/euler", c "/rk4", c "/cvode-bdf", c "/cvode-adams", c "/arkode-erk"}
 static const char *const fcm_bench_groups[][FCM_NSOLVER] = {
-    FCM_G("straight"), FCM_G("waves"), FCM_G("turning-circle"), FCM_G("zigzag"), FCM_G("L-foils")};
+    FCM_G("straight"), FCM_G("waves"), FCM_G("turning-circle"), FCM_G("zigzag"), FCM_G("L-foils"),
+    FCM_G("waves-jonswap30")};
 #undef FCM_G
 
 static int fcm_bench_one(fcm_context *ctx, const fcm_bench_case *bc, int solver, char *err,
@@ -55,7 +59,7 @@ static int fcm_bench_one(fcm_context *ctx, const fcm_bench_case *bc, int solver,
     const char *sets[64];
     char solver_set[32];
     size_t ns = 0;
-    for (size_t i = 0; i < 2 && bc->sets[i] != NULL; i++) sets[ns++] = bc->sets[i];
+    for (size_t i = 0; i < 5 && bc->sets[i] != NULL; i++) sets[ns++] = bc->sets[i];
     snprintf(solver_set, sizeof solver_set, "solver=%d", solver);
     sets[ns++] = solver_set;
     for (size_t i = 0; i < ctx->opt->n_sets && ns < 64; i++) sets[ns++] = ctx->opt->sets[i];
@@ -65,6 +69,7 @@ static int fcm_bench_one(fcm_context *ctx, const fcm_bench_case *bc, int solver,
     o.sets = sets;
     o.n_sets = ns;
     o.n_extra = 0;
+    o.motions_only = 1;
     for (size_t i = 0; i + 1 < 4 && bc->extra[i] != NULL; i += 2)
         o.extra[o.n_extra++] = (fcm_extra){bc->extra[i], bc->extra[i + 1]};
     fcm_assignments a = {NULL, 0, 0};

@@ -37,6 +37,8 @@ typedef struct {
     size_t n_sets;
     fcm_extra extra[FCM_MAX_EXTRA]; /* the scenario's own options */
     size_t n_extra;
+    int motions_only; /* the benchmark: the outputs of the state alone, as an importer watching the
+                         motions records them (metrics that need others are left out) */
 } fcm_options;
 
 typedef struct {

@@ -77,11 +77,94 @@ static int fcm_waves_defaults(fcm_context *ctx, const fcm_waves_args *w, char *e
         }
         if (fcm_set_number(ctx, "waves.length", length, err, errlen) != 0) return -1;
     }
+    if (fcm_assigned_real(ctx, "waves.spectrum") == 1.0) return 0; /* a JONSWAP sea: no regular wave */
     if (!isfinite(w->height) && !fcm_user_sets(ctx->opt, "waves.height"))
         return fcm_set_number(ctx, "waves.height",
                               FCM_WAVES_STEEPNESS * fcm_assigned_real(ctx, "waves.length"), err,
                               errlen);
     return 0;
+}
+
+/* Seakeeping statistics in an irregular sea (docs/maneuvers.md#waves), over
+ * the window [ta, tb]: rms and significant amplitude (2 rms, the mean of the
+ * highest third of the amplitudes of a narrow-band Gaussian motion) of heave,
+ * roll, pitch and of the vertical acceleration of G (central differences of
+ * its earth vertical velocity); the fraction of the time foiling
+ * (wettedSurface.ratio < 0.05), hull touch-downs (the ratio rising through
+ * 0.05) and foil ventilations (foils.ventilated rising from 0) per minute,
+ * where those outputs were recorded; and 4 std of waves.elevation, the
+ * significant height the yacht met. */
+#define FCM_FOILING_RATIO 0.05
+static int fcm_sea_statistics(const fcm_series *s, double ta, double tb, fcm_report *rep, char *err,
+                              size_t errlen)
+{
+    const size_t n = s->n_rows;
+    const double *t = s->time;
+    static const char *const need[] = {"attitude.roll", "attitude.pitch", "velocity.u", "velocity.v",
+                                       "velocity.w", "position.z"};
+    const double *c[6];
+    for (int i = 0; i < 6; i++)
+        if ((c[i] = fcm_column(s, need[i], err, errlen)) == NULL) return -1;
+    double *az = malloc((n ? n : 1) * sizeof *az);
+    if (az == NULL) {
+        fcm_seterr(err, errlen, "out of memory");
+        return -1;
+    }
+    /* earth vertical velocity: the third row of R_EB (ZYX) times (u, v, w) */
+    for (size_t i = 0; i < n; i++) {
+        const double ph = c[0][i], th = c[1][i];
+        az[i] = -sin(th) * c[2][i] + cos(th) * sin(ph) * c[3][i] + cos(th) * cos(ph) * c[4][i];
+    }
+    double prev = n ? az[0] : 0.0;
+    for (size_t i = 0; i < n; i++) {
+        const double here = az[i];
+        const size_t a = i > 0 ? i - 1 : 0, b = i + 1 < n ? i + 1 : n - 1;
+        const double va = a == i - 1 ? prev : here, vb = az[b];
+        az[i] = b > a ? (vb - va) / (t[b] - t[a]) : 0.0;
+        prev = here;
+    }
+    static const char *const keys[][2] = {{"heave_significant_amplitude", "m"},
+                                          {"roll_significant_amplitude", "deg"},
+                                          {"pitch_significant_amplitude", "deg"}};
+    const double *mot[3] = {c[5], c[0], c[1]};
+    const double scale[3] = {1.0, 57.295779513082320876798154814105, 57.295779513082320876798154814105};
+    fcm_oscillation o;
+    for (int k = 0; k < 3; k++) {
+        (void)fcm_oscillation_between(t, mot[k], n, ta, tb, &o);
+        FCM_ADD(rep, NULL, keys[k][0], keys[k][1], 2.0 * o.rms * scale[k], 0);
+    }
+    (void)fcm_oscillation_between(t, az, n, ta, tb, &o);
+    FCM_ADD(rep, NULL, "vertical_acceleration_rms", "m/s^2", o.rms, 0);
+    FCM_ADD(rep, NULL, "vertical_acceleration_significant_amplitude", "m/s^2", 2.0 * o.rms, 0);
+    const double minutes = (tb - ta) / 60.0;
+    const double *ratio = fcm_series_column(s, "wettedSurface.ratio"), *vent = fcm_series_column(s, "foils.ventilated");
+    const double *eta = fcm_series_column(s, "waves.elevation");
+    double foiling = 0.0, span = 0.0;
+    int touch = 0, vents = 0;
+    for (size_t i = 1; i < n; i++) {
+        if (t[i] <= ta || t[i - 1] >= tb) continue;
+        const double dt = t[i] - t[i - 1];
+        span += dt;
+        if (ratio) {
+            foiling += ratio[i] < FCM_FOILING_RATIO ? dt : 0.0;
+            touch += ratio[i - 1] < FCM_FOILING_RATIO && ratio[i] >= FCM_FOILING_RATIO;
+        }
+        if (vent) vents += vent[i - 1] == 0.0 && vent[i] > 0.0;
+    }
+    if (ratio) {
+        FCM_ADD(rep, NULL, "foiling_fraction", "", span > 0.0 ? foiling / span : NAN, 0);
+        FCM_ADD(rep, NULL, "touchdowns_per_minute", "1/min", touch / minutes, 0);
+    }
+    if (vent) FCM_ADD(rep, NULL, "ventilations_per_minute", "1/min", vents / minutes, 0);
+    if (eta) {
+        (void)fcm_oscillation_between(t, eta, n, ta, tb, &o);
+        FCM_ADD(rep, NULL, "wave_significant_height_met", "m (4 std of waves.elevation at G)", 4.0 * o.rms, 0);
+    }
+    free(az);
+    return 0;
+fail:
+    free(az);
+    return -1;
 }
 
 typedef struct {
@@ -109,6 +192,16 @@ int fcm_waves_run(fcm_context *ctx, fcm_report *rep, char *err, size_t errlen)
     double psi_c = fcm_assigned_real(ctx, "autopilot.heading");
     double mu = fcm_assigned_real(ctx, "waves.direction");
 
+    /* in an irregular sea also what the statistics read (the right-hand side's
+     * outputs wettedSurface.ratio and foils.ventilated) */
+    static const char *const seaOutputs[] = {
+        "position.x", "position.y", "position.z", "attitude.roll", "attitude.pitch", "attitude.yaw",
+        "velocity.u", "velocity.v", "velocity.w", "rate.p", "rate.q", "rate.r", "speed", "drift",
+        "rudder.angle", "foil.rake", "tfoil.angle", "wing.angle", "yacht.length", "environment.gravity",
+        "yacht.draft", "position.zRest", "solver.rhsCount", "solver.stepCount", "waves.elevation",
+        "wettedSurface.ratio", "foils.ventilated", NULL};
+    if (fcm_assigned_real(ctx, "waves.spectrum") == 1.0 && ctx->record != NULL && !ctx->opt->motions_only)
+        ctx->record = seaOutputs;
     fcm_series s;
     if (fcm_run_default(ctx, NULL, &s, err, errlen) != 0) return -1;
     double *dev = NULL;
@@ -128,8 +221,21 @@ int fcm_waves_run(fcm_context *ctx, fcm_report *rep, char *err, size_t errlen)
     for (size_t i = 0; i < n; i++) dev[i] += off;
 
     double ta = w.settle, tb = t[n - 1];
-    FCM_ADD(rep, NULL, "wave_length", "m", fcm_assigned_real(ctx, "waves.length"), 0);
-    FCM_ADD(rep, NULL, "wave_height", "m", fcm_assigned_real(ctx, "waves.height"), 0);
+    const int irregular = fcm_assigned_real(ctx, "waves.spectrum") == 1.0;
+    if (irregular) {
+        static const char *const sea[][3] = {{"waves.significantHeight", "wave_significant_height", "m"},
+                                             {"waves.peakPeriod", "wave_peak_period", "s"},
+                                             {"waves.gamma", "wave_gamma", ""},
+                                             {"waves.components", "wave_components", ""},
+                                             {"waves.seed", "wave_seed", ""}};
+        for (size_t i = 0; i < sizeof sea / sizeof sea[0]; i++) { /* those set (the FMU's defaults otherwise) */
+            const double v = fcm_assigned_real(ctx, sea[i][0]);
+            if (isfinite(v)) FCM_ADD(rep, NULL, sea[i][1], sea[i][2], v, i >= 3);
+        }
+    } else {
+        FCM_ADD(rep, NULL, "wave_length", "m", fcm_assigned_real(ctx, "waves.length"), 0);
+        FCM_ADD(rep, NULL, "wave_height", "m", fcm_assigned_real(ctx, "waves.height"), 0);
+    }
     FCM_ADD(rep, NULL, "wave_direction", "deg (travel-to, like psi)", mu / FCM_DEG, 0);
     FCM_ADD(rep, NULL, "wave_direction_relative", "deg (travel-to minus the course)",
             remainder(mu - psi_c, 6.283185307179586476925) / FCM_DEG, 0);
@@ -171,6 +277,7 @@ int fcm_waves_run(fcm_context *ctx, fcm_report *rep, char *err, size_t errlen)
         FCM_ADD(rep, NULL, keys[k][1], sig[k].unit, o.amplitude * sig[k].scale, 0);
         FCM_ADD(rep, NULL, keys[k][2], sig[k].unit, o.rms * sig[k].scale, 0);
     }
+    if (irregular && fcm_sea_statistics(&s, ta, tb, rep, err, errlen) != 0) goto fail;
     FCM_ADD(rep, NULL, "wall_time", "s", s.wall_time, 0);
     free(dev);
     fcm_series_free(&s);
