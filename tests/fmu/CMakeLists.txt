@@ -317,3 +317,15 @@ if(NOT FC_SANITIZE AND NOT FC_TSAN)
       ENVIRONMENT "FT_SYMBOLS=${FC_LINUX64_SO};FT_LIBXML2_FILES=${FC_LINUX64_LIBXML2_FILES}")
   endif()
 endif()
+# the waves scenario in a JONSWAP sea: its seakeeping statistics, and the
+# regular wave's height refused beside it
+fc_cli_test(waves_jonswap_json
+  --json-finite wave_significant_height,wave_peak_period,wave_seed,heave_significant_amplitude,roll_significant_amplitude,pitch_significant_amplitude,vertical_acceleration_rms,vertical_acceleration_significant_amplitude,foiling_fraction,touchdowns_per_minute,ventilations_per_minute,wave_significant_height_met
+  --json-range wave_significant_height_met:0.45:0.75 --json-range foiling_fraction:0:0
+  --json-range touchdowns_per_minute:0:0
+  -- ${FOILCAT} waves --stop-time 120 --set waves.spectrum=1 --set waves.significantHeight=0.6
+     --set waves.peakPeriod=3.5 --set waves.seed=7 --json)
+fc_cli_test(waves_jonswap_with_height
+  --fail "waves.height 0.5 m is for the regular wave"
+  -- ${FOILCAT} straight --stop-time 1 --set waves.spectrum=1 --set waves.height=0.5
+     --set waves.significantHeight=0.6)
