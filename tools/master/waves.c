@@ -85,7 +85,7 @@ static int fcm_waves_defaults(fcm_context *ctx, const fcm_waves_args *w, char *e
     return 0;
 }
 
-/* Seakeeping statistics in an irregular sea (docs/maneuvers.md#waves), over
+/* Seakeeping statistics in an irregular sea (docs/maneuvers.md#course-keeping-in-waves), over
  * the window [ta, tb]: rms and significant amplitude (2 rms, the mean of the
  * highest third of the amplitudes of a narrow-band Gaussian motion) of heave,
  * roll, pitch and of the vertical acceleration of G (central differences of
