@@ -1161,7 +1161,7 @@ typedef struct {
 
 #define SNAPSHOT_MAGIC 0x46435331u /* "FCS1" in memory */
 #define SERIAL_MAGIC "FOILCAT-FMUSTATE"
-#define SERIAL_VERSION 4u /* 3: solver.maxEvaluations; 4: the JONSWAP sea's parameters */
+#define SERIAL_VERSION 5u /* 3: solver.maxEvaluations; 4: the JONSWAP sea's parameters; 5: crew.side, wing.feather */
 
 static void takeSnapshot(Instance *I, Snapshot *s)
 {
@@ -1201,7 +1201,8 @@ static bool sameDef(const fc_ModelDef *a, const fc_ModelDef *b)
            a->wavesPhase == b->wavesPhase && a->excluded == b->excluded && a->maxEvaluations == b->maxEvaluations &&
            a->wavesSpectrum == b->wavesSpectrum && a->wavesSignificantHeight == b->wavesSignificantHeight &&
            a->wavesPeakPeriod == b->wavesPeakPeriod && a->wavesGamma == b->wavesGamma &&
-           a->wavesComponents == b->wavesComponents && a->wavesSeed == b->wavesSeed;
+           a->wavesComponents == b->wavesComponents && a->wavesSeed == b->wavesSeed &&
+           a->crewSide == b->crewSide && a->wingFeather == b->wingFeather;
 }
 
 static fmi2Status restoreSnapshot(Instance *I, const Snapshot *s)
@@ -1405,6 +1406,8 @@ static void writeSnapshot(Writer *w, const Snapshot *s)
     putF64(w, d->wavesGamma);
     putI32(w, d->wavesComponents);
     putI32(w, d->wavesSeed);
+    putI32(w, d->crewSide);
+    putI32(w, d->wingFeather);
     writeInputs(w, &s->in);
     putF64(w, s->startTime);
     putF64(w, s->time);
@@ -1521,6 +1524,8 @@ static bool readSnapshot(Reader *r, Snapshot *s)
     d->wavesGamma = getF64(r);
     d->wavesComponents = getI32(r);
     d->wavesSeed = getI32(r);
+    d->crewSide = getI32(r);
+    d->wingFeather = getI32(r) != 0;
     readInputs(r, &s->in);
     s->startTime = getF64(r);
     s->time = getF64(r);

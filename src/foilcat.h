@@ -110,6 +110,7 @@ typedef struct {
     double airDensity;   /* rho_air [kg/m^3] */
     double gravity;      /* g [m/s^2] */
     double waterDepth;   /* d [m]; 0 for infinitely deep water */
+    double waterViscosity; /* kinematic viscosity nu of the water [m^2/s] */
 } fc_Environment;
 
 /* Linear hydrostatics about static equilibrium (docs/model.md#linear-hydrostatics): generalised
@@ -137,8 +138,9 @@ typedef struct {
  * Prime-2 derivatives of the whole catamaran (Delft 372, docs/data.md#delft-372), scaled to
  * the yacht's slenderness (hullforces.c), made dimensional with the yacht's
  * L and T at the demihull's local speed and shared equally by the two
- * demihulls. Surge resistance from the Delft 372 tank table R_T(Fn), scaled
- * at equal Fn through C_T = R_T / (1/2 rho S U^2). */
+ * demihulls. Surge resistance from the Delft 372 tank table R_T(Fn): its
+ * C_T = R_T / (1/2 rho S U^2) taken to full scale at equal Fn by the
+ * ITTC-1978 friction correction (resistance.c). */
 #define FC_MAX_TABLE 32
 
 typedef struct {
@@ -154,6 +156,9 @@ typedef struct {
     double modelDraft;     /* its draft [m] */
     double modelWettedSurface; /* [m^2] */
     double modelWaterDensity;  /* [kg/m^3] */
+    double modelViscosity;     /* kinematic viscosity of the tank's water [m^2/s] */
+    double formFactor;         /* 1 + k of the ITTC-1978 friction correction [-] */
+    double waterlineLength;    /* the yacht's, for its Reynolds number [m] */
 } fc_HullForcesConfig;
 
 /* A lifting section (docs/model.md#lifting-surfaces, docs/data.md#lifting-surfaces). */
@@ -216,6 +221,7 @@ typedef struct {
     double draft;      /* T [m], also the foiling boundary */
     double wettedSurfaceRest; /* S_w0 [m^2]: from the mesh; set by hand only without one */
     fc_MassComponent component[FC_COMPONENT_COUNT];
+    double crewHikingY; /* |y| of the crew's CoG when on a hull (crew.side = -1 or 1) [m] */
     bool addedMassEnabled;  /* [ext] */
     double addedMass[6];    /* diagonal: kg, kg, kg, kg m^2, kg m^2, kg m^2 */
     fc_LinearHydrostatics linear;
@@ -245,11 +251,15 @@ fc_Status fc_ConfigValidate(const fc_Config *cfg, char *err, size_t errSize);
 typedef struct {
     double mass;        /* [kg] */
     double cg[3];       /* composite G in the yacht frame [m] */
-    double inertia[4];  /* Ixx, Iyy, Izz, Ixz about G [kg m^2] */
+    double inertia[6];  /* Ixx, Iyy, Izz, Ixz, Ixy, Iyz about G [kg m^2]; the products
+                           (integrals of x z, x y, y z dm) enter I_G with a minus sign;
+                           Ixy and Iyz are not zero once a component sits off the
+                           centreplane (the crew on one hull) */
 } fc_MassProperties;
 
 /* Composite mass, G and inertia about G of n components (parallel-axis
- * theorem, docs/model.md#rigid-body). */
+ * theorem, docs/model.md#rigid-body); each component's own products Ixy and Iyz are taken
+ * as zero (each is symmetric about its own x-z plane). */
 fc_MassProperties fc_MassCompose(const fc_MassComponent *components, int n);
 
 /* ------------------------------------------------------------ model */
@@ -284,6 +294,10 @@ typedef struct {
     bool foilController;    /* (H 31) */
     bool tfoilController;   /* (H 32) */
     bool wingController;
+    bool wingFeather;       /* with the wing controller off: the wing turned to zero angle of
+                               attack in the apparent wind (through its actuator) */
+    int crewSide;           /* -1 the crew on the starboard hull, 0 on the centreline, 1 on the
+                               port hull (at fc_Config.crewHikingY) */
     int propulsionMode;     /* fc_PropulsionMode */
     double initialSpeed;    /* u at t0 [m/s] */
     double initialHeading;  /* psi at t0 [rad] */

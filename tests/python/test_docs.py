@@ -131,7 +131,7 @@ def test_doc_links_resolve():
 
 CITE = re.compile(r"\bdocs/([\w.-]+\.(?:md|csv))(?:#([\w-]+))?")
 BARE = re.compile(r"(?<![\w/\[(#.\"'-])((?:model|data|interface|conventions|maneuvers|usage|variables|"
-                  r"sweeps|foil-studies|reference-results)\.md)\b")
+                  r"sweeps|polars|foil-studies|reference-results)\.md)\b")
 
 
 def test_citations_of_the_docs_exist():
@@ -263,5 +263,6 @@ def test_docs_figures_are_the_reference_results():
 
 def test_the_figures_check_can_fail():
     values = reference_values(["maneuvers"])
-    assert matches("2.199", values) and matches("-0.078", values)
-    assert not matches("2.198", values) and not matches("9.999", values)
+    # the bare hull's tactical diameter and mean roll at Fn 0.3 (2.40475 L, +0.0684 deg)
+    assert matches("2.405", values) and matches("0.068", values)
+    assert not matches("2.404", values) and not matches("9.999", values)

@@ -865,23 +865,23 @@ static size_t fcm_distance(const char *a, const char *b, size_t *rows)
     return prev[nb];
 }
 
-void fcm_suggest(const fcm_fmu *fmu, const char *name, char *buf, size_t len)
+void fcm_suggest_among(const char *name, const char *const *names, size_t count, char *buf, size_t len)
 {
     if (len > 0) buf[0] = '\0';
-    if (fmu == NULL || name == NULL || len == 0) return;
+    if (name == NULL || names == NULL || len == 0) return;
     size_t limit = strlen(name) / 3 > 2 ? strlen(name) / 3 : 2;
     size_t longest = 0;
-    for (size_t i = 0; i < fmu->n_variables; i++)
-        if (strlen(fmu->variables[i].name) > longest) longest = strlen(fmu->variables[i].name);
+    for (size_t i = 0; i < count; i++)
+        if (strlen(names[i]) > longest) longest = strlen(names[i]);
     size_t *row = malloc(3 * (longest + 1) * sizeof *row);
     if (row == NULL) return;
     const char *pick[3] = {NULL, NULL, NULL};
     size_t dist[3] = {0, 0, 0}, n = 0;
-    for (size_t i = 0; i < fmu->n_variables; i++) {
-        const char *v = fmu->variables[i].name;
+    for (size_t i = 0; i < count; i++) {
+        const char *v = names[i];
         size_t d = fcm_distance(name, v, row);
         if (d > limit) continue;
-        /* insert by distance, document order among equals */
+        /* insert by distance, list order among equals */
         size_t k = n < 3 ? n : 3;
         while (k > 0 && dist[k - 1] > d) k--;
         if (k == 3) continue;
@@ -900,6 +900,17 @@ void fcm_suggest(const fcm_fmu *fmu, const char *name, char *buf, size_t len)
         used += (size_t)snprintf(buf + used, len - used, "%s'%s'", k + 1 == n ? " or " : ", ",
                                  pick[k]);
     if (used < len) snprintf(buf + used, len - used, "?");
+}
+
+void fcm_suggest(const fcm_fmu *fmu, const char *name, char *buf, size_t len)
+{
+    if (len > 0) buf[0] = '\0';
+    if (fmu == NULL || fmu->n_variables == 0) return;
+    const char **names = malloc(fmu->n_variables * sizeof *names);
+    if (names == NULL) return;
+    for (size_t i = 0; i < fmu->n_variables; i++) names[i] = fmu->variables[i].name;
+    fcm_suggest_among(name, names, fmu->n_variables, buf, len);
+    free(names);
 }
 
 int fcm_vr(const fcm_fmu *fmu, const char *name, fcm_type type, fmi2ValueReference *vr,

@@ -57,13 +57,14 @@ const char *const fcm_state_outputs[] = {
 int fcm_run_default(fcm_context *ctx, fcm_controller *ctl, fcm_series *s, char *err, size_t errlen)
 {
     fcm_run_config cfg = {0.0, ctx->stop, ctx->step, ctx->opt->log, ctx->assign, ctl,
-                          ctx->opt->out != NULL ? NULL : ctx->record};
+                          ctx->opt->out != NULL ? NULL : ctx->record, ctx->interrupt};
     if (fcm_run(ctx->fmu, &cfg, s, err, errlen) != 0) return -1;
     const double *rhs = fcm_series_column(s, "solver.rhsCount");
     ctx->sim_time = s->time[s->n_rows - 1] - s->time[0];
     ctx->cpu_time = s->cpu_time;
     ctx->rhs_count = rhs != NULL ? rhs[s->n_rows - 1] : NAN;
-    if (ctx->opt->out != NULL && fcm_series_write_csv(s, ctx->opt->out, err, errlen) != 0) {
+    if (ctx->opt->out != NULL &&
+        fcm_series_write_csv(s, ctx->opt->out, ctx->interrupt, err, errlen) != 0) {
         fcm_series_free(s);
         return -1;
     }
@@ -73,7 +74,7 @@ int fcm_run_default(fcm_context *ctx, fcm_controller *ctl, fcm_series *s, char *
 int fcm_probe(fcm_context *ctx, const char *const *names, size_t n, double *values, char *err,
               size_t errlen)
 {
-    fcm_run_config cfg = {0.0, ctx->step, ctx->step, 0, ctx->assign, NULL, NULL};
+    fcm_run_config cfg = {0.0, ctx->step, ctx->step, 0, ctx->assign, NULL, NULL, ctx->interrupt};
     fcm_series s;
     if (fcm_run(ctx->fmu, &cfg, &s, err, errlen) != 0) return -1;
     for (size_t i = 0; i < n; i++) {
@@ -160,6 +161,7 @@ static const char *const fcm_zigzag_options[] = {"--rudder", "--heading", "--app
 static const char *const fcm_run_options[] = {"--inputs", NULL};
 static const char *const fcm_waves_options[] = {"--wave-length", "--wave-height",
                                                 "--wave-direction", "--settle", NULL};
+static const char *const fcm_polar_options[] = {"--tws", "--twa", "--tack", "--window", NULL};
 
 const fcm_scenario fcm_scenarios[] = {
     {"straight", "straight run at constant speed (default 5 m/s, 60 s)", fcm_no_options, "",
@@ -191,6 +193,17 @@ const fcm_scenario fcm_scenarios[] = {
      "45: quartering, from the starboard quarter), --settle S (excluded from the metrics, "
      "default 30)",
      90.0, fcm_waves_prepare, fcm_waves_run},
+    {"polar",
+     "velocity polar: for each true wind speed and angle the yacht sails under its wing, "
+     "heading, ride-height and pitch controllers until steady (docs/polars.md)",
+     fcm_polar_options,
+     "--tws LIST (m/s) --twa LIST (deg, 0-180), comma-separated; --tack starboard|port "
+     "(default starboard: wind from starboard, crew on the starboard hull); --window S "
+     "(default 10: steady when over the last S s the ranges of speed < 1 %, heel < 0.5 deg, "
+     "ride height < 0.02 m, tried from 3 windows on); --stop-time S is the time limit of a "
+     "point (default 180); start at 0.667 TWS (--speed: a fixed start and wing set point); "
+     "--out FILE.csv: one row per point",
+     180.0, fcm_polar_prepare, fcm_polar_run},
     {"run",
      "inputs from a CSV file: linear between rows, a time repeated is a step, held after "
      "the last row; stop at the last row's time; FMU start values otherwise",

@@ -3,11 +3,12 @@
  * stop time, a `prepare` hook that adds its default settings (before
  * --foils, --speed and --set) and a `run` hook that simulates and fills the
  * report; each lives in a file of its own (straight.c, decay.c,
- * maneuver.c, waves.c, run.c, bench.c). Adding a scenario is adding its file
+ * maneuver.c, waves.c, polar.c, run.c, bench.c). Adding a scenario is adding its file
  * with the two hooks, its row and the file in CMakeLists.txt. */
 #ifndef FCM_SCENARIO_H
 #define FCM_SCENARIO_H
 
+#include <signal.h>
 #include <stddef.h>
 
 #include "fmi_import.h"
@@ -52,6 +53,9 @@ typedef struct {
     const char *const *record;
     /* of the last run: simulated time, CPU time, right-hand sides */
     double sim_time, cpu_time, rhs_count;
+    /* the stop request of SIGINT and SIGTERM (foilcat.c), read between
+     * communication steps and between the rows of --out; NULL: none */
+    const volatile sig_atomic_t *interrupt;
 } fcm_context;
 
 /* What follows from the state: the outputs the FMU gives without an
@@ -134,6 +138,8 @@ int fcm_zigzag_prepare(fcm_context *ctx, char *err, size_t errlen);
 int fcm_zigzag_run(fcm_context *ctx, fcm_report *rep, char *err, size_t errlen);
 int fcm_waves_prepare(fcm_context *ctx, char *err, size_t errlen);
 int fcm_waves_run(fcm_context *ctx, fcm_report *rep, char *err, size_t errlen);
+int fcm_polar_prepare(fcm_context *ctx, char *err, size_t errlen);
+int fcm_polar_run(fcm_context *ctx, fcm_report *rep, char *err, size_t errlen);
 int fcm_run_prepare(fcm_context *ctx, char *err, size_t errlen);
 int fcm_run_run(fcm_context *ctx, fcm_report *rep, char *err, size_t errlen);
 int fcm_bench_run(fcm_context *ctx, fcm_report *rep, char *err, size_t errlen);

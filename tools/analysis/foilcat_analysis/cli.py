@@ -15,10 +15,12 @@ COMMANDS = {
     "metrics": ("maneuvers", "main", True, "the maneuver metrics of a recorded CSV"),
     "table": ("maneuvers", "main", True, "the metrics table of maneuver results (JSON)"),
     "studies": ("studies", "main", False, "the paper's foil studies through the C master"),
+    "physics": ("physics", "main", False, "the physics checks the docs quote, through the C master"),
     "sweep": ("sweep", "main", False, "a parameter sweep on Dask"),
     "report": ("report", "main", False, "the report page of a results folder"),
     "reference": ("reference", "main", False, "check or regenerate the reference results"),
     "plot-maneuvers": ("plots", "main_maneuvers", False, "one PNG per maneuver CSV"),
+    "plot-polar": ("plots", "main_polar", False, "the velocity polar of foilcat polar --json"),
     "plot-timeseries": ("plots", "main_timeseries", False, "heave, roll, pitch and speed of CSVs"),
     "variables-table": ("variables_table", "main", False, "docs/variables.md from the FMU"),
 }
