@@ -60,6 +60,10 @@ fc_ModelDef fc_DefaultModelDef(void)
     d.propulsionMode = FC_PROPULSION_PRESCRIBED_SPEED;
     d.initialSpeed = 5.0;
     d.wavesLength = 13.45;
+    d.wavesPeakPeriod = 3.5;
+    d.wavesGamma = 3.3;
+    d.wavesComponents = 30;
+    d.wavesSeed = 1;
     return d;
 }
 
@@ -78,6 +82,7 @@ typedef struct {
     double wettedSurface;
     double apparentWindSpeed, apparentWindAngle;
     double wingCommand; /* of the wing trim controller, when on */
+    int ventilated;     /* surfaces meant to run submerged that reach the surface (fc_Outputs) */
 } Evaluation;
 
 /* Why a state is outside the model (the right-hand side's return codes). */
@@ -175,26 +180,31 @@ static int evaluate(const fc_Model *m, double t, const double *y, double *ydot, 
         fc_Wrench r = fc_SurfaceWrench(&m->rudder[j], act[FC_ACT_RUDDER], &k, &m->waves, &m->cfg.env, NULL);
         fc_WrenchAdd(&w[FC_WRENCH_RUDDERS], &r);
         if (m->nfoil > 0) { /* T-rudders (H 25) */
-            fc_Wrench tf = fc_SurfaceWrench(&m->tfoil[j], act[FC_ACT_TFOIL], &k, &m->waves, &m->cfg.env, NULL);
+            double wet = 1.0;
+            fc_Wrench tf = fc_SurfaceWrench(&m->tfoil[j], act[FC_ACT_TFOIL], &k, &m->waves, &m->cfg.env, &wet);
             fc_WrenchAdd(&w[FC_WRENCH_RUDDERS], &tf);
+            ev->ventilated += wet < 1.0;
         }
     }
     for (int j = 0; j < m->nfoil; j++) {
         fc_Wrench f;
+        double wet = 1.0;
         if (m->def.foils == FC_FOILS_V) {
             /* the rake turns the whole V about the body's y axis through its
              * root (positive: leading edge up); the incidence is its section's
              * angle about the span */
             const double pitchAxis[3] = {0.0, -1.0, 0.0};
             fc_Surface raked = fc_SurfaceTurned(&m->foil[j], pitchAxis, act[FC_ACT_RAKE]);
-            f = fc_SurfaceWrench(&raked, m->cfg.foil.incidence, &k, &m->waves, &m->cfg.env, NULL);
+            f = fc_SurfaceWrench(&raked, m->cfg.foil.incidence, &k, &m->waves, &m->cfg.env, &wet);
         } else {
             /* the L's tip turns about its span, the body's y axis, by incidence
              * and rake; its vertical shaft keeps its angle */
             double angle = m->foil[j].axis[2] != 0.0 ? 0.0 : m->cfg.foil.incidence + act[FC_ACT_RAKE];
-            f = fc_SurfaceWrench(&m->foil[j], angle, &k, &m->waves, &m->cfg.env, NULL);
+            f = fc_SurfaceWrench(&m->foil[j], angle, &k, &m->waves, &m->cfg.env, &wet);
         }
         fc_WrenchAdd(&w[FC_WRENCH_FOILS], &f);
+        /* an L-foil's horizontal tip (the V-foils pierce the surface by design) */
+        ev->ventilated += m->def.foils == FC_FOILS_L && m->foil[j].axis[2] == 0.0 && wet < 1.0;
     }
     w[FC_WRENCH_DAMPING] = fc_DampingWrench(m->b1, m->cfg.damping.quadratic,
                                       m->cfg.damping.wettedWeighting ? swRatio : 1.0, &k);
@@ -363,6 +373,38 @@ static bool checkDef(const fc_ModelDef *d, char *err, size_t errSize)
     return true;
 }
 
+/* The sea of the parameters: the regular wave (waves.spectrum 0) or a
+ * JONSWAP sea (1), the other's height left at zero. */
+static bool seaFrom(const fc_ModelDef *def, const fc_Config *cfg, fc_Waves *waves, char *err, size_t errSize)
+{
+    if (def->wavesSpectrum == 1) {
+        if (def->wavesHeight != 0.0) {
+            fc_SetError(err, errSize, "waves: waves.height %g m is for the regular wave; a JONSWAP sea "
+                                      "(waves.spectrum 1) takes waves.significantHeight", def->wavesHeight);
+            return false;
+        }
+        return fc_WavesIrregular(waves, def->wavesSignificantHeight, def->wavesPeakPeriod, def->wavesGamma,
+                                 def->wavesComponents, (uint64_t)(unsigned)def->wavesSeed, def->wavesDirection,
+                                 cfg->env.waterDepth, cfg->env.gravity, err, errSize);
+    }
+    if (def->wavesSpectrum != 0) {
+        fc_SetError(err, errSize, "waves: waves.spectrum %d is neither 0 (regular) nor 1 (JONSWAP)", def->wavesSpectrum);
+        return false;
+    }
+    if (def->wavesSignificantHeight != 0.0) {
+        fc_SetError(err, errSize, "waves: waves.significantHeight %g m is for a JONSWAP sea; set waves.spectrum 1",
+                    def->wavesSignificantHeight);
+        return false;
+    }
+    if (!fc_WavesInit(waves, def->wavesHeight, def->wavesLength, def->wavesDirection, def->wavesPhase,
+                      cfg->env.waterDepth, cfg->env.gravity)) {
+        fc_SetError(err, errSize, "waves: height %g m and length %g m are not a regular wave below the breaking limit",
+                    def->wavesHeight, def->wavesLength);
+        return false;
+    }
+    return true;
+}
+
 /* Static equilibrium of G's elevation, roll and pitch in calm water with G
  * away from the point the hull's equilibrium was solved for (the crew on a
  * hull): gravity at G, the mesh's pressure placed by hullOffset. From the
@@ -421,12 +463,7 @@ fc_Model *fc_ModelCreate(const fc_Config *cfg, const fc_Hull *hull, const fc_Mod
         return NULL;
     }
     fc_Waves waves;
-    if (!fc_WavesInit(&waves, def->wavesHeight, def->wavesLength, def->wavesDirection, def->wavesPhase,
-                      cfg->env.waterDepth, cfg->env.gravity)) {
-        fc_SetError(err, errSize, "waves: height %g m and length %g m are not a regular wave below the breaking limit",
-                    def->wavesHeight, def->wavesLength);
-        return NULL;
-    }
+    if (!seaFrom(def, cfg, &waves, err, errSize)) return NULL;
     if (waves.active && !hull) {
         fc_SetError(err, errSize, "%s: waves need a hull mesh for their Froude-Krylov force", cfg->source);
         return NULL;
@@ -620,6 +657,7 @@ void fc_ModelStateOutputs(const fc_Model *m, fc_Outputs *out)
     out->gravity = m->cfg.env.gravity;
     out->draft = m->cfg.draft;
     out->zRest = m->zEq;
+    out->waveElevation = fc_WaveElevation(&m->waves, m->y[0], m->y[1], m->t);
     out->rhsCount = m->rhsCount;
     out->stepCount = m->stepOffset + fc_IntegratorSteps(m->integrator);
 }
@@ -635,6 +673,7 @@ void fc_ModelOutputs(const fc_Model *m, fc_Outputs *out)
     out->thrust = ev.thrust;
     out->apparentWindSpeed = ev.apparentWindSpeed;
     out->apparentWindAngle = ev.apparentWindAngle;
+    out->ventilated = ev.ventilated;
     memcpy(out->wrench, ev.wrench, sizeof out->wrench);
 }
 

@@ -35,12 +35,17 @@ static int configure(fc_TestCounts *t, ft_inst *in, int solver)
     fmi2ValueReference vs = ft_vr(fmu, "solver", FCM_INTEGER);
     fmi2ValueReference vroll = ft_vr(fmu, "initial.roll", FCM_REAL);
     fmi2ValueReference vrud = ft_vr(fmu, "rudder.command", FCM_REAL);
-    fmi2Integer s = solver;
+    fmi2ValueReference vcrew = ft_vr(fmu, "crew.side", FCM_INTEGER);
+    fmi2ValueReference vfeather = ft_vr(fmu, "wing.feather", FCM_BOOLEAN);
+    fmi2Integer s = solver, crew = 1;
+    fmi2Boolean feather = fmi2True;
     fmi2Real roll = 0.05, rud = 0.1;
     if (!CHECK_TRUE(t, in->c != NULL, "fmi2Instantiate failed: %s", in->log.text)) return -1;
     if (!FT_STATUS(t, f->SetInteger(in->c, &vs, 1, &s), fmi2OK, "fmi2SetInteger solver") ||
         !FT_STATUS(t, f->SetReal(in->c, &vroll, 1, &roll), fmi2OK, "fmi2SetReal initial.roll") ||
-        !FT_STATUS(t, f->SetReal(in->c, &vrud, 1, &rud), fmi2OK, "fmi2SetReal rudder.command"))
+        !FT_STATUS(t, f->SetReal(in->c, &vrud, 1, &rud), fmi2OK, "fmi2SetReal rudder.command") ||
+        !FT_STATUS(t, f->SetInteger(in->c, &vcrew, 1, &crew), fmi2OK, "fmi2SetInteger crew.side") ||
+        !FT_STATUS(t, f->SetBoolean(in->c, &vfeather, 1, &feather), fmi2OK, "fmi2SetBoolean wing.feather"))
         return -1;
     return ft_init(t, in, (N1 + N2) * STEP);
 }
@@ -221,7 +226,8 @@ static void one_solver(fc_TestCounts *t, const char *fmu_path, fcm_fmu *fmu, int
             ft_run_steps(t, c, N1 * STEP, STEP, N2, vr, nvr, r4) == 0)
             CHECK_TRUE(t, memcmp(r1, r4, bytes_rec) == 0,
                      "default instance: t1..t2 after deserializing differs (the state does not "
-                     "carry the parameters/inputs solver, initial.roll, rudder.command?)");
+                     "carry the parameters/inputs solver, initial.roll, rudder.command, crew.side, "
+                     "wing.feather?)");
         if (d != NULL) f->FreeFMUstate(c->c, &d);
     }
     ft_free(t, c);
