@@ -39,19 +39,15 @@ add_test(NAME python.readme
 add_test(NAME python.docs_commands
          COMMAND ${FC_PYTHON} -m pytest ${CMAKE_CURRENT_SOURCE_DIR}/test_commands.py -q
                  -p no:cacheprovider -k "not test_readme and not test_the_readme_is_short")
-add_test(NAME python.examples
-         COMMAND ${FC_PYTHON} -m pytest ${CMAKE_CURRENT_SOURCE_DIR}/test_examples.py -q
-                 -p no:cacheprovider)
-add_test(NAME python.sweep
-         COMMAND ${FC_PYTHON} -m pytest ${CMAKE_CURRENT_SOURCE_DIR}/test_sweep.py -q
-                 -p no:cacheprovider)
-# the master's output files under signals and write failures
-add_test(NAME python.master_output
-         COMMAND ${FC_PYTHON} -m pytest ${CMAKE_CURRENT_SOURCE_DIR}/test_master_output.py -q
-                 -p no:cacheprovider)
-add_test(NAME python.polar
-         COMMAND ${FC_PYTHON} -m pytest ${CMAKE_CURRENT_SOURCE_DIR}/test_polar.py -q
-                 -p no:cacheprovider)
+# the test files run on their own: examples (each by its documented command),
+# sweep (the Dask sweep runner), master_output (the master's --out under
+# signals and write failures), polar (the velocity polar)
+set(FC_PYTHON_OWN examples sweep master_output polar)
+foreach(name ${FC_PYTHON_OWN})
+  add_test(NAME python.${name}
+           COMMAND ${FC_PYTHON} -m pytest ${CMAKE_CURRENT_SOURCE_DIR}/test_${name}.py -q
+                   -p no:cacheprovider)
+endforeach()
 set_tests_properties(python.fmpy python.examples python.sweep python.master_output python.polar python.readme python.docs_commands PROPERTIES
   ENVIRONMENT "FOILCAT_FMU=${FC_FMU_PATH};FOILCAT_MASTER=${FC_MASTER_PATH};FOILCAT_LAG_FMU=${FC_LAG_FMU};PYTHONDONTWRITEBYTECODE=1;FOILCAT_PORTABLE=$<BOOL:${FC_PORTABLE}>;FOILCAT_WIN64=$<BOOL:${FC_WIN64}>;FOILCAT_BUILD_PATHS=${PROJECT_SOURCE_DIR}:${CMAKE_BINARY_DIR}"
   FIXTURES_REQUIRED fc_fmu_built
