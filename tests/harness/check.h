@@ -16,6 +16,17 @@
 #include <stdlib.h>
 #include <string.h>
 
+/* FC_TEST_ASAN is 1 in a build with AddressSanitizer (gcc or clang): its
+ * shadow memory defeats an address-space limit, and its slowness a test's
+ * time bound, so the tests leave those checks out there */
+#if defined(__SANITIZE_ADDRESS__)
+#define FC_TEST_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define FC_TEST_ASAN 1
+#endif
+#endif
+
 #if defined(__GNUC__)
 #define FC_CHECK_PRINTF(a, b) __attribute__((format(printf, a, b)))
 #else

@@ -28,14 +28,6 @@
 #include "fc_internal.h"
 #include "mesh.h"
 
-#if defined(__SANITIZE_ADDRESS__)
-#define FC_TEST_ASAN 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define FC_TEST_ASAN 1
-#endif
-#endif
-
 #define LIMIT_BYTES (200L << 20)
 
 static char *readAll(const char *path, size_t *n)

@@ -11,13 +11,6 @@
 #include <time.h>
 
 #include "check.h"
-#if defined(__SANITIZE_ADDRESS__)
-#define FC_TEST_ASAN 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define FC_TEST_ASAN 1
-#endif
-#endif
 #include "fc_internal.h"
 #include "mesh.h"
 
