@@ -297,9 +297,12 @@ fc_cli_test(version --stdout "^foilcat [0-9]+\\.[0-9]+\\.[0-9]+, an FMI 2\\.0 co
 fc_cli_test(set_misspelled --fail "unknown variable 'rudder\\.comand' .* did you mean 'rudder\\.command'\\?"
   -- ${FOILCAT} straight --stop-time 1 --set rudder.comand=0.1)
 
-# 100 load / instantiate / simulate / free / dlclose cycles under valgrind:
-# no error, no definite or indirect leak (libxml2's parser globals, set up once
-# and kept for the process as libxml2 documents, are "still reachable").
+# Load / instantiate / simulate / free / dlclose cycles: 10 under valgrind
+# (no error, no definite or indirect leak; libxml2's parser globals, set up
+# once and kept for the process as libxml2 documents, are "still reachable"),
+# and 100 without it (what only repetition shows: a descriptor, a temporary
+# folder or a library handle kept per cycle runs out, a shared hull's count
+# drifts).
 find_program(FC_VALGRIND valgrind)
 add_executable(test_cycles test_cycles.c)
 target_link_libraries(test_cycles PRIVATE fcm_fmutest m)
@@ -309,12 +312,11 @@ endif()
 if(FC_VALGRIND AND NOT FC_SANITIZE AND NOT FC_TSAN)
   add_test(NAME fmu.valgrind_cycles
            COMMAND ${FC_VALGRIND} --error-exitcode=3 --leak-check=full --errors-for-leak-kinds=definite,indirect
-                   --show-leak-kinds=definite,indirect --quiet $<TARGET_FILE:test_cycles> ${FC_FMU_PATH} 100)
-  set_tests_properties(fmu.valgrind_cycles PROPERTIES TIMEOUT 900 LABELS fmu COST 400)
-else()
-  add_test(NAME fmu.cycles COMMAND test_cycles ${FC_FMU_PATH} 100)
-  set_tests_properties(fmu.cycles PROPERTIES TIMEOUT 300 LABELS fmu)
+                   --show-leak-kinds=definite,indirect --quiet $<TARGET_FILE:test_cycles> ${FC_FMU_PATH} 10)
+  set_tests_properties(fmu.valgrind_cycles PROPERTIES TIMEOUT 600 LABELS fmu COST 60)
 endif()
+add_test(NAME fmu.cycles COMMAND test_cycles ${FC_FMU_PATH} 100)
+set_tests_properties(fmu.cycles PROPERTIES TIMEOUT 300 LABELS fmu)
 
 # Fault injection: the k-th allocation of fmi2Instantiate (and of the other
 # calls that allocate) fails, for every k. The program replaces malloc and

@@ -12,8 +12,19 @@
 #     100k facets written by fc_hullgen, against a streaming lower-bound
 #     pass measured in the same run (fc_hydrobench).
 #
-#   tools/bench/bench.sh [extra foilcat options, for part 1]
+#   tools/bench/bench.sh [--quick] [extra foilcat options, for part 1]
+#
+# --quick: the same program with part 2 cut down (the 1k, 4k and 16k hulls,
+# 64 evaluations, one repetition), to check that it runs; its figures are
+# the noisier for it.
 set -euo pipefail
+HYDRO_OPTS=()
+SIZES=(1000 4000 16000 64000 100000)
+if [ "${1:-}" = "--quick" ]; then
+  shift
+  HYDRO_OPTS=(--evals 64 --repeat 1)
+  SIZES=(1000 4000 16000)
+fi
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 "$ROOT/tools/setup.sh" >&2
 BIN="$ROOT/build/bin"
@@ -25,9 +36,9 @@ echo
 TMP="$(mktemp -d)"
 trap 'rm -rf "$TMP"' EXIT
 meshes=()
-for n in 1000 4000 16000 64000 100000; do
+for n in "${SIZES[@]}"; do
   "$BIN/fc_hullgen" --facets "$n" --out "$TMP/hull_$n.stl" > /dev/null
   meshes+=("$TMP/hull_$n.stl")
 done
 echo "== hull pressure integration"
-"$BIN/fc_hydrobench" "${meshes[@]}"
+"$BIN/fc_hydrobench" "${HYDRO_OPTS[@]}" "${meshes[@]}"
