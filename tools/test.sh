@@ -22,9 +22,10 @@ if [ -z "${FC_NO_SANITIZERS:-}" ] && [ "$#" -eq 0 ]; then
      "$CMAKE" --build "$ASAN_BUILD" -j2 >> "$ROOT/build-asan.log" 2>&1; then
     # the fmpy tests load the FMU into Python, which has no sanitizer runtime;
     # the reference results check the model's numbers (the first stage), the
-    # master's code they run is the cli tests' here
+    # master's code they run is the cli tests' here; the benchmark (label
+    # bench) reruns those tests' scenarios with every solver
     ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
-      "$CTEST" --test-dir "$ASAN_BUILD" --output-on-failure -j2 -E '^(python|reference)\.' ||
+      "$CTEST" --test-dir "$ASAN_BUILD" --output-on-failure -j2 -E '^(python|reference)\.' -LE '^bench$' ||
       status=$?
   else
     echo "test: the sanitizer build failed (log: build-asan.log)" >&2

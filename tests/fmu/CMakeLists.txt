@@ -92,6 +92,9 @@ fc_cli_test(straight_csv
 fc_cli_test(bench_json
   --json-has straight/euler,straight/cvode-adams,waves/cvode-adams,turning-circle/cvode-adams,zigzag/cvode-adams,L-foils/arkode-erk,instantiate/first,instantiate/second
   -- ${FOILCAT} bench --json)
+# label bench: the sanitizer stage of tools/test.sh leaves it out (its runs are
+# the other cli tests' scenarios, each with every solver: minutes under ASan)
+set_tests_properties(cli.bench_json PROPERTIES LABELS "cli;bench")
 fc_cli_test(bench_out_refused --fail "--out"
   -- ${FOILCAT} bench --out ${CMAKE_CURRENT_BINARY_DIR}/bench.csv)
 fc_cli_test(unknown_option --fail "unknown option '--nosuch'"
@@ -315,7 +318,12 @@ if(FC_VALGRIND AND NOT FC_SANITIZE AND NOT FC_TSAN)
                    --show-leak-kinds=definite,indirect --quiet $<TARGET_FILE:test_cycles> ${FC_FMU_PATH} 10)
   set_tests_properties(fmu.valgrind_cycles PROPERTIES TIMEOUT 600 LABELS fmu COST 60)
 endif()
-add_test(NAME fmu.cycles COMMAND test_cycles ${FC_FMU_PATH} 100)
+# (10 under the sanitizers, which report a leak or a bad access the first time)
+if(FC_SANITIZE OR FC_TSAN)
+  add_test(NAME fmu.cycles COMMAND test_cycles ${FC_FMU_PATH} 10)
+else()
+  add_test(NAME fmu.cycles COMMAND test_cycles ${FC_FMU_PATH} 100)
+endif()
 set_tests_properties(fmu.cycles PROPERTIES TIMEOUT 300 LABELS fmu)
 
 # Fault injection: the k-th allocation of fmi2Instantiate (and of the other
