@@ -223,14 +223,21 @@ def main(argv=None):
         print(json.dumps({k: {m: (None if isinstance(v, float) and not math.isfinite(v) else v)
                               for m, v in r.items()} for k, r in result.items()}))
         return 0
-    print(f"heading change {a.change:g} deg at t = {T_ORDER:g} s, {a.speed:g} m/s, bare hull")
-    print(f"  {'':26} {'external PID':>14} {'internal':>10}")
+    print(summary(result, a.change, a.speed), end="")
+    return 0
+
+
+def summary(result, change_deg, speed):
+    """The plain summary of the metrics of both runs (what the script prints
+    without --json)."""
+    lines = [f"heading change {change_deg:g} deg at t = {T_ORDER:g} s, {speed:g} m/s, bare hull",
+             f"  {'':26} {'external PID':>14} {'internal':>10}"]
     for key, unit in (("overshoot", "deg"), ("settling_time", "s"),
                       ("final_heading_error", "deg"), ("rudder_max", "deg")):
         e, i = result["external"][key], result["internal"][key]
-        print(f"  {key + ' [' + unit + ']':26} {e:14.3f} {i:10.3f}")
-    print(f"  (settling: within +-{BAND:g} deg of the order to the end of the run, {STOP:g} s)")
-    return 0
+        lines.append(f"  {key + ' [' + unit + ']':26} {e:14.3f} {i:10.3f}")
+    lines.append(f"  (settling: within +-{BAND:g} deg of the order to the end of the run, {STOP:g} s)")
+    return "\n".join(lines) + "\n"
 
 
 if __name__ == "__main__":
