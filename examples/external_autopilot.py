@@ -20,7 +20,11 @@ delta = -K_r (psi - psi_c) - K_r T_D r), for comparison. For each the script
 prints the overshoot (deg beyond the order), the settling time (from the
 order until the heading stays within +-1 deg of it), the final heading error
 and the largest rudder angle; --json prints them as one JSON object
-{"external": {...}, "internal": {...}}.
+{"external": {...}, "internal": {...}}. It shows that a controller outside
+the FMU, stepped with it, steers the boat as well as the internal one (both
+reach the order and hold it), and how the two laws differ: the PID's yaw-rate
+term eases the rudder early and overshoots less. The expected output (the
+--json metrics) is examples/external_autopilot.out (examples/README.md).
 """
 
 import argparse
