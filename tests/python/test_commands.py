@@ -33,6 +33,8 @@ NOT_HERE = {
     ".venv/bin/foilcat-analysis reference update":
         "rewrites the pinned results; its runs are reference check's (reference.*)",
     ".venv/bin/foilcat-analysis reference mutations": "the reference.mutations test",
+    ".venv/bin/foilcat-analysis examples update":
+        "rewrites the examples' .out files; its runs are examples check's (here)",
     ".venv/bin/foilcat-analysis reference check --config /tmp/chord/yacht.xml":
         "every group on the changed rudder; reference.mutations changes the chord (and every "
         "other dimension) on a copy and requires a pinned result to move",

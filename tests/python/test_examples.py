@@ -1,20 +1,27 @@
 """The examples of examples/ (examples/README.md), each run by the command the
 README documents (with the FMU of the build and output paths in a temporary
 folder), and checked against what the example is meant to show, measured
-from its output rather than taken from its printed summary.
+from its output rather than taken from its printed summary; then its output
+compared with its expected output beside it, NAME.out
+(foilcat_analysis.examples; the sweeps' in test_sweep.py, which runs them).
+Every example starts with its problem statement and has its .out.
 
 Run by ctest as python.examples (tests/python/CMakeLists.txt), not as part
 of python.fmpy."""
 
+import ast
 import csv
 import json
 import math
 import pathlib
+import re
 import subprocess
 import sys
 
 import numpy as np
 import pytest
+
+from foilcat_analysis import examples as ex
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 EXAMPLES = ROOT / "examples"
@@ -38,6 +45,13 @@ def read_csv(path):
     with open(path, newline="") as f:
         rows = list(csv.reader(f))
     return rows[0], rows[1:]
+
+
+def same_as_out(name, output):
+    """The example's output is its .out (numbers within the reference
+    results' tolerance, text equal, the machine's fields left out)."""
+    diffs = ex.differences(name, output)
+    assert not diffs, ex.stale_message(name, diffs)
 
 
 # ---------------------------------------------------------------------------
@@ -88,6 +102,21 @@ def test_external_autopilot(fmu_path, tmp_path):
     assert ext["settling_time"] < 3.0 * itn["settling_time"]
     assert itn["settling_time"] < 3.0 * ext["settling_time"]
     assert 0.0 <= ext["overshoot"] < itn["overshoot"]
+    same_as_out("external_autopilot", r.stdout)
+
+
+def test_external_autopilot_summary_in_the_readme():
+    """The plain summary examples/README.md quotes is the script's, of the
+    metrics of its .out (which the test above compares with a run)."""
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("external_autopilot",
+                                                  EXAMPLES / "external_autopilot.py")
+    script = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(script)
+    pinned = json.loads(ex.stored((EXAMPLES / "external_autopilot.out").read_text()))
+    text = script.summary(pinned, 30.0, 5.0)
+    assert f"```\n{text}```" in README, f"examples/README.md does not quote:\n{text}"
 
 
 # ---------------------------------------------------------------------------
@@ -126,3 +155,65 @@ def test_input_csv(master_path, fmu_path, tmp_path):
     assert at("speed", 39.95) == pytest.approx(5.0, abs=0.05)
     assert at("speed", 70.0) == pytest.approx(7.0, abs=0.05)
     assert m["speed_final"] == pytest.approx(7.0, abs=0.05)
+    same_as_out("rudder-steps", r.stdout)
+
+
+
+# ---------------------------------------------------------------------------
+# every example: its problem statement on top, its .out beside it
+
+def example_files():
+    out = subprocess.run(["git", "-C", str(ROOT), "ls-files", "examples"], capture_output=True,
+                         text=True, check=True).stdout.split()
+    return sorted(ROOT / p for p in out if not p.endswith((".md", ".out")))
+
+
+def statement(path):
+    """The problem statement a file starts with: a Python file's docstring,
+    a TOML file's leading comment lines."""
+    text = path.read_text()
+    if path.suffix == ".py":
+        return ast.get_docstring(ast.parse(text)) or ""
+    lines = []
+    for line in text.splitlines():
+        if not line.startswith("#"):
+            break
+        lines.append(line.lstrip("# "))
+    return "\n".join(lines)
+
+
+def documented_commands():
+    """{path under examples/ (a file or a folder/): its command} of the
+    README's table."""
+    return dict(re.findall(r"^\| \[[^\]]+\]\(([^)]+)\) \| `([^`]+)` \|", README, re.M))
+
+
+def test_every_example_has_its_statement_and_out():
+    files = example_files()
+    assert files, "no examples"
+    table = documented_commands()
+    outs = {ROOT / o: name for name, (o, *_rest) in ex.EXAMPLES.items()}
+    for path in files:
+        rel = path.relative_to(EXAMPLES).as_posix()
+        command = next((c for t, c in table.items()
+                        if rel == t or (t.endswith("/") and rel.startswith(t))), None)
+        assert command, f"examples/{rel}: not in the table of examples/README.md"
+        out = path.with_suffix(".out")
+        assert out in outs, f"examples/{rel}: no expected output {out.relative_to(ROOT)} in " \
+                            f"foilcat_analysis.examples.EXAMPLES"
+        name = outs.pop(out)
+        text = out.read_text()
+        assert text.startswith(f"# {ex.EXAMPLES[name][1]}\n"), f"{out}: not its command's output"
+        assert ex.stored(text).strip(), f"{out}: empty"
+        if path.suffix == ".csv":
+            # the master's reader takes no comment lines: the statement is
+            # the README's, in the file's section
+            assert path.read_text().startswith("time,"), f"examples/{rel}: a header first"
+            section = README.split("## Inputs from a CSV file")[1].split("\n## ")[0]
+            text = re.sub(r"\s+", " ", section)
+            assert "problem statement" in text and path.name in text, section
+        else:
+            text = re.sub(r"\s+", " ", statement(path))
+        assert command in text, f"examples/{rel}: its problem statement does not give {command}"
+        assert "shows" in text, f"examples/{rel}: its problem statement does not say what it shows"
+    assert not outs, f"expected outputs of no example: {sorted(map(str, outs))}"

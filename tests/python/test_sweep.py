@@ -30,6 +30,7 @@ import pytest
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 BIN = pathlib.Path(sys.executable).parent
+from foilcat_analysis import examples as ex
 from foilcat_analysis import fmpy_driver as drv
 from foilcat_analysis import studies
 from foilcat_analysis import sweep as sw
@@ -346,27 +347,30 @@ def test_turning_example_is_the_foil_study(fmu_path):
                for c in sweep["cases"])
 
 
-@pytest.mark.parametrize("example,filters,n_cases", [
-    ("turning-sweep.toml", ["--filter", "speed=8.0407", "--filter", "propulsion.mode=1"], 3),
-    ("ride-height-study.toml", ["--filter", "speed=8.0407", "--filter",
-                                "autopilot.rideHeight=2.35"], 2),
-])
-def test_examples_run(example, filters, n_cases, fmu_path, tmp_path):
-    """The documented command, reduced to a few cases and 60 s runs."""
-    command = (f".venv/bin/foilcat-analysis sweep examples/{example} --out "
-               f"results/{example.replace('.toml', '.csv')}")
-    for doc in ("examples/README.md", "docs/sweeps.md", f"examples/{example}"):
+@pytest.mark.parametrize("example,n_cases", [("turning-sweep", 3), ("ride-height-study", 2)])
+def test_examples_run(example, n_cases, fmu_path, tmp_path):
+    """The documented command, reduced to a few cases and 60 s runs as the
+    example's expected output has it (foilcat_analysis.examples), and the
+    table it writes is that expected output, NAME.out."""
+    command = (f".venv/bin/foilcat-analysis sweep examples/{example}.toml --out "
+               f"results/{example}.csv")
+    for doc in ("examples/README.md", "docs/sweeps.md", f"examples/{example}.toml"):
         assert command in (ROOT / doc).read_text(), f"{doc} does not give: {command}"
-    out = tmp_path / "out.csv"
-    r = run([ROOT / "examples" / example, "--fmu", fmu_path, "--workers", 2, "--stop-time", 60,
-             "--out", out] + filters)
+    reduced = ex.EXAMPLES[example][1]
+    assert reduced.startswith(command.split(" --out ")[0] + " --filter ")
+    r = subprocess.run(ex.argv(example, fmu_path), capture_output=True, text=True, timeout=180,
+                       cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+    out = tmp_path / ex.EXAMPLES[example][3]
     rows = sw.read_table(out)
     assert len(rows) == n_cases, r.stderr
     assert all(x["status"] == "ok" for x in rows), rows
     assert all(math.isfinite(num(x["heading_change"])) for x in rows)
-    if example == "ride-height-study.toml":
+    if example == "ride-height-study":
         assert {x["maneuver"] for x in rows} == {"turning-circle", "zigzag"}
         assert {x["rudder"] for x in rows} == {"35.0", "20.0"}
+    diffs = ex.differences(example, out.read_text())
+    assert not diffs, ex.stale_message(example, diffs)
 
 
 # ---------------------------------------------------------------------------

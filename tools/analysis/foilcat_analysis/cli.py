@@ -19,6 +19,7 @@ COMMANDS = {
     "sweep": ("sweep", "main", False, "a parameter sweep on Dask"),
     "report": ("report", "main", False, "the report page of a results folder"),
     "reference": ("reference", "main", False, "check or regenerate the reference results"),
+    "examples": ("examples", "main", False, "check or regenerate the examples' expected outputs"),
     "plot-maneuvers": ("plots", "main_maneuvers", False, "one PNG per maneuver CSV"),
     "plot-polar": ("plots", "main_polar", False, "the velocity polar of foilcat polar --json"),
     "plot-timeseries": ("plots", "main_timeseries", False, "heave, roll, pitch and speed of CSVs"),
