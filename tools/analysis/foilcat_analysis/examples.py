@@ -33,6 +33,7 @@ import tempfile
 from . import reference
 from .files import replaced, to_jsonable
 from .paths import ROOT, default_fmu, default_master
+from .reference import say
 
 # fields left out of a .out and of the comparison, by name: the machine's
 # (none of the examples prints an absolute path)
@@ -64,10 +65,6 @@ EXAMPLES = {
         "table", "ride-height-study.csv"),
 }
 UPDATE = ".venv/bin/foilcat-analysis examples update"
-
-
-def say(*a):
-    print(*a, flush=True)
 
 
 def out_path(name):
