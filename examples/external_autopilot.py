@@ -20,7 +20,11 @@ delta = -K_r (psi - psi_c) - K_r T_D r), for comparison. For each the script
 prints the overshoot (deg beyond the order), the settling time (from the
 order until the heading stays within +-1 deg of it), the final heading error
 and the largest rudder angle; --json prints them as one JSON object
-{"external": {...}, "internal": {...}}.
+{"external": {...}, "internal": {...}}. It shows that a controller outside
+the FMU, stepped with it, steers the boat as well as the internal one (both
+reach the order and hold it), and how the two laws differ: the PID's yaw-rate
+term eases the rudder early and overshoots less. The expected output (the
+--json metrics) is examples/external_autopilot.out (examples/README.md).
 """
 
 import argparse
@@ -223,14 +227,21 @@ def main(argv=None):
         print(json.dumps({k: {m: (None if isinstance(v, float) and not math.isfinite(v) else v)
                               for m, v in r.items()} for k, r in result.items()}))
         return 0
-    print(f"heading change {a.change:g} deg at t = {T_ORDER:g} s, {a.speed:g} m/s, bare hull")
-    print(f"  {'':26} {'external PID':>14} {'internal':>10}")
+    print(summary(result, a.change, a.speed), end="")
+    return 0
+
+
+def summary(result, change_deg, speed):
+    """The plain summary of the metrics of both runs (what the script prints
+    without --json)."""
+    lines = [f"heading change {change_deg:g} deg at t = {T_ORDER:g} s, {speed:g} m/s, bare hull",
+             f"  {'':26} {'external PID':>14} {'internal':>10}"]
     for key, unit in (("overshoot", "deg"), ("settling_time", "s"),
                       ("final_heading_error", "deg"), ("rudder_max", "deg")):
         e, i = result["external"][key], result["internal"][key]
-        print(f"  {key + ' [' + unit + ']':26} {e:14.3f} {i:10.3f}")
-    print(f"  (settling: within +-{BAND:g} deg of the order to the end of the run, {STOP:g} s)")
-    return 0
+        lines.append(f"  {key + ' [' + unit + ']':26} {e:14.3f} {i:10.3f}")
+    lines.append(f"  (settling: within +-{BAND:g} deg of the order to the end of the run, {STOP:g} s)")
+    return "\n".join(lines) + "\n"
 
 
 if __name__ == "__main__":
