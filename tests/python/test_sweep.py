@@ -493,6 +493,31 @@ def test_interrupted_sweep_keeps_its_rows_and_resumes(sig, fmu_path, tmp_path):
     assert not pathlib.Path(f"{out}.journal").exists()
 
 
+def test_signal_while_a_row_is_recorded(fmu_path, tmp_path, monkeypatch):
+    """SIGTERM between a case's journal line and its row in the runner's
+    table (sent from inside the journal's write, so the timing is certain):
+    the row is kept in both, and the runner stops right after it."""
+    f = straight_sweep(tmp_path / "three.toml", [4.0, 4.5, 5.0], 1.0)
+    out = tmp_path / "three.csv"
+    write_line = sw.Journal.add
+
+    def add_then_signal(self, case, row):
+        write_line(self, case, row)
+        if case["case"] == 1:
+            os.kill(os.getpid(), signal.SIGTERM)
+
+    def fake_run_sweep(cases, fmu, scheduler, workers, ship_fmu, progress, on_row, *rest):
+        for c in cases:
+            on_row(c, dict(c, status="ok", error=""))
+
+    monkeypatch.setattr(sw.Journal, "add", add_then_signal)
+    monkeypatch.setattr(sw, "run_sweep", fake_run_sweep)
+    rc = sw.main([str(f), "--fmu", fmu_path, "--out", str(out), "--no-progress"])
+    assert rc == 143
+    held = sorted(r["row"]["case"] for r in journal_rows(out))
+    assert held == [0, 1] and sorted(int(r["case"]) for r in sw.read_table(out)) == held
+
+
 def test_journal_read_back(tmp_path):
     """The journal in itself: its rows read back as written (NaN, lists,
     booleans), a last line cut short ignored (its case runs again), a line

@@ -136,7 +136,7 @@ class WorkersLost(Exception):
 
 
 class Stopped(KeyboardInterrupt):
-    """SIGTERM, handled as Ctrl-C is (SIGINT raises KeyboardInterrupt)."""
+    """SIGINT or SIGTERM (its number in `signum`), handled as Ctrl-C is."""
 
     def __init__(self, signum):
         super().__init__(signum)
@@ -973,16 +973,30 @@ def _run(a, sweep, cases, fail):
             print(f"sweep: resumed from {journal.path}: {len(rows)} cases done, "
                   f"{len(todo)} to run", file=sys.stderr)
 
-    def add(case, row):
-        if journal is not None:
-            journal.add(case, row)
-        rows.append(row)
+    # A signal between the journal's line and the row kept here would leave
+    # the table one row short of the journal: while a row is recorded the
+    # handler only notes the signal, raised once the row is in both.
+    recording, noted = [False], []
 
-    def on_term(signum, frame):
-        raise Stopped(signum)
+    def add(case, row):
+        recording[0] = True
+        try:
+            if journal is not None:
+                journal.add(case, row)
+            rows.append(row)
+        finally:
+            recording[0] = False
+        if noted:
+            raise Stopped(noted.pop())
+
+    def on_signal(signum, frame):
+        if recording[0]:
+            noted.append(signum)
+        else:
+            raise Stopped(signum)
 
     code, why = EXIT_OK, None
-    old_term = signal.signal(signal.SIGTERM, on_term)
+    old_handlers = {sig: signal.signal(sig, on_signal) for sig in EXIT_SIGNAL}
     try:
         if todo:
             run_sweep(todo, sweep["fmu"], a.scheduler, a.workers, a.ship_fmu,
@@ -998,7 +1012,8 @@ def _run(a, sweep, cases, fail):
         code, why = EXIT_CLUSTER, (f"--scheduler {a.scheduler}: {e}" if a.scheduler else
                                    f"the local cluster: {e}")
     finally:
-        signal.signal(signal.SIGTERM, old_term)
+        for sig, handler in old_handlers.items():
+            signal.signal(sig, handler)
     # what finished is written, whatever ended the run; a signal now would
     # only cut the writing short
     old = {sig: signal.signal(sig, signal.SIG_IGN) for sig in EXIT_SIGNAL}
