@@ -1,6 +1,7 @@
-# foilcat: the one build. Model library (src/), FMI layer and packaging (fmu/),
-# variable table and modelDescription.xml (modelDescription/), C master and
-# tools (tools/), tests (tests/, run with ctest).
+# foilcat: the one build. Model library (include/ its public header, src/),
+# FMI layer and packaging (fmu/), variable table and modelDescription.xml
+# (modelDescription/), C master and tools (tools/), tests (tests/, run with
+# ctest).
 cmake_minimum_required(VERSION 3.20)
 project(foilcat VERSION 0.1.0 LANGUAGES C)
 

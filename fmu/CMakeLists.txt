@@ -1,16 +1,23 @@
 # The FMI 2.0 co-simulation layer and the packaging of FoilingCatamaran.fmu.
 # The library is built here in a platform sub-build (platforms/) and in a
 # build without FC_PORTABLE (against Debian's libraries: the sanitizer stages).
+
+# fc_fmi_layer: what the FMI layer's files are compiled with: the FMI headers,
+# the variable table, the GUID, and of the model library its public header
+# only (foilcat_model's PUBLIC include directory, include/).
+add_library(fc_fmi_layer INTERFACE)
+target_include_directories(fc_fmi_layer INTERFACE
+  ${CMAKE_CURRENT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/modelDescription ${FC_GUID_DIR})
+target_link_libraries(fc_fmi_layer INTERFACE foilcat_model)
+
 if(FC_PLATFORM OR NOT FC_PORTABLE)
   add_library(FoilingCatamaran SHARED fmu.c os.c hullcache.c)
   if(TARGET model_description)
     add_dependencies(FoilingCatamaran model_description)
   endif()
-  target_include_directories(FoilingCatamaran PRIVATE
-    ${CMAKE_CURRENT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/modelDescription ${FC_GUID_DIR})
   # SUNDIALS and the model library are linked statically and kept hidden; only
   # the C runtime remains as run-time dependency (and libxml2 where it is Debian's).
-  target_link_libraries(FoilingCatamaran PRIVATE foilcat_model)
+  target_link_libraries(FoilingCatamaran PRIVATE fc_fmi_layer)
   if(WIN32)
     # fmi2Functions.h marks the 34 functions dllexport: nothing else is exported
     target_link_options(FoilingCatamaran PRIVATE -Wl,--exclude-libs,ALL -Wl,--no-undefined)

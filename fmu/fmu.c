@@ -20,7 +20,7 @@
 
 #include "fc_guid.h"
 #include "fmi2Functions.h"
-#include "foilcat.h"
+#include "foilcat/foilcat.h"
 #include "os.h"
 #include "hullcache.h"
 

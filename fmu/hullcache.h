@@ -22,7 +22,7 @@
 
 #include <stddef.h>
 
-#include "foilcat.h"
+#include "foilcat/foilcat.h"
 
 /* The hull of cfg: the one another instance holds when it was built from
  * the same mesh (the file's bytes) and the same values (mass properties,

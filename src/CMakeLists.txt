@@ -22,7 +22,11 @@ add_library(foilcat_model STATIC
   sail.c
   stl.c
   waves.c)
-target_include_directories(foilcat_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# Its public header, include/foilcat/foilcat.h ("foilcat/foilcat.h"), is all
+# that a user of the library sees (the FMI layer fmu/); its private headers,
+# src/*.h, are its own.
+target_include_directories(foilcat_model PUBLIC ${PROJECT_SOURCE_DIR}/include
+                                         PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # The hull integration's kernels (hydrokernel.c, simd.h): vector code whose
 # results must not depend on the build, so no fused multiply-adds; -O3 for
 # them alone. x86-64 outside Windows: a second build for AVX2, chosen at run
@@ -38,3 +42,11 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$" AND NOT WIN32)
   set_source_files_properties(hydrostatics.c PROPERTIES COMPILE_DEFINITIONS FC_HAVE_AVX2_KERNEL)
 endif()
 target_link_libraries(foilcat_model PUBLIC LibXml2::LibXml2 fc_sundials m)
+
+# foilcat_model_internal: the library with its private headers (src/) on the
+# include path, for what reaches into the model's internals on purpose: the
+# unit tests, fc_hydrobench, fc_hullgen (mesh.h), the fuzz targets. Never the
+# FMI layer (tests/fmu: fmu.public_header_only).
+add_library(foilcat_model_internal INTERFACE)
+target_include_directories(foilcat_model_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(foilcat_model_internal INTERFACE foilcat_model)

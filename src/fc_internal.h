@@ -1,6 +1,7 @@
 /* foilcat: internal declarations shared by the model library's files.
- * Conventions as in foilcat.h: SI units, angles in rad, E z-up, B x-forward
- * y-port z-up, wrenches (X, Y, Z, K, M, N) about G in B. */
+ * Conventions as in the public header include/foilcat/foilcat.h: SI units,
+ * angles in rad, E z-up, B x-forward y-port z-up, wrenches (X, Y, Z, K, M, N)
+ * about G in B. */
 #ifndef FC_INTERNAL_H
 #define FC_INTERNAL_H
 
@@ -8,7 +9,7 @@
 #include <stdarg.h>
 #include <stdio.h>
 
-#include "foilcat.h"
+#include "foilcat/foilcat.h"
 
 /* ------------------------------------------------------------ small algebra */
 

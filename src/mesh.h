@@ -9,7 +9,7 @@
 
 #include <stddef.h>
 
-#include "foilcat.h"
+#include "foilcat/foilcat.h"
 
 typedef struct {
     int nvert;

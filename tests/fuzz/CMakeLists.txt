@@ -22,13 +22,12 @@ foreach(t ${FC_FUZZ_TARGETS})
     add_executable(fuzz_${t} fuzz_${t}.c replay.c)
     add_test(NAME fuzz.${t}_replay COMMAND fuzz_${t} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${t})
   endif()
-  target_link_libraries(fuzz_${t} PRIVATE foilcat_model)
+  target_link_libraries(fuzz_${t} PRIVATE foilcat_model_internal)
 endforeach()
 # the FMI layer is compiled into the FMI target (static: coverage and speed)
 target_sources(fuzz_fmi PRIVATE ${PROJECT_SOURCE_DIR}/fmu/fmu.c ${PROJECT_SOURCE_DIR}/fmu/os.c ${PROJECT_SOURCE_DIR}/fmu/hullcache.c)
 add_dependencies(fuzz_fmi model_description)
-target_include_directories(fuzz_fmi PRIVATE
-  ${PROJECT_SOURCE_DIR}/fmu/include ${PROJECT_SOURCE_DIR}/modelDescription ${FC_GUID_DIR})
+target_link_libraries(fuzz_fmi PRIVATE fc_fmi_layer)
 # Its resources: the shipped yacht.xml with a coarse hull (fc_hullgen's
 # smallest, 1000 facets, a quarter of the shipped one) so that each input's
 # fmi2Instantiate (which builds the hull and its equilibrium) stays cheap.

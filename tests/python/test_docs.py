@@ -151,7 +151,8 @@ def test_citations_of_the_docs_exist():
                 bad.append(f"{rel}: docs/{name} does not exist")
             elif anchor and anchor not in anchors(target):
                 bad.append(f"{rel}: docs/{name}#{anchor}: no such section")
-        if rel.parts[0] in ("src", "fmu", "tools", "tests", "resources", "modelDescription") and \
+        if rel.parts[0] in ("include", "src", "fmu", "tools", "tests", "resources",
+                            "modelDescription") and \
                 path.suffix != ".md":
             for name in BARE.findall(text):
                 bad.append(f"{rel}: cites {name} without its docs/ path")

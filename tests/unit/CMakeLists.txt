@@ -2,7 +2,7 @@
 set(FC_UNIT_TESTS test_frames test_mass test_dynamics test_config test_hydrostatics test_waves test_sea test_liftingsurface test_maneuvering test_foils test_flight test_sail test_mesh test_hostile_files test_mesh_overlap test_budget test_crew)
 foreach(t ${FC_UNIT_TESTS})
   add_executable(${t} ${t}.c)
-  target_link_libraries(${t} PRIVATE foilcat_model fc_check)
+  target_link_libraries(${t} PRIVATE foilcat_model_internal fc_check)
   target_compile_definitions(${t} PRIVATE
     FC_TEST_CONFIG="${PROJECT_SOURCE_DIR}/resources/yacht.xml")
   add_test(NAME unit.${t} COMMAND ${t} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

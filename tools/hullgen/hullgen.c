@@ -44,7 +44,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "foilcat.h"
+#include "foilcat/foilcat.h"
 #include "mesh.h"
 
 #ifndef FC_DEFAULT_CONFIG

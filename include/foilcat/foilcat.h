@@ -3,7 +3,9 @@
  * 2019). Equation numbers "(H n)" refer to that paper; the specification is
  * docs/conventions.md.
  *
- * This is the model library's public header. It knows nothing of FMI.
+ * This is the model library's public header (include/foilcat/foilcat.h, included
+ * as "foilcat/foilcat.h"), all that the FMI layer fmu/ sees of it; the
+ * library's private headers are in src/. It knows nothing of FMI.
  *
  * Units: SI throughout (m, s, kg, N, N.m), angles in rad.
  * Frames (model.md section 1):
@@ -312,7 +314,7 @@ typedef struct {
     fc_Logger logger;
     long maxEvaluations;    /* work budget: right-hand-side evaluations per fc_ModelAdvance (each
                                solver step takes at least one), FC_DEFAULT_MAX_EVALUATIONS */
-    /* an irregular sea instead of the regular wave (waves.h, docs/model.md#irregular-seas) */
+    /* an irregular sea instead of the regular wave (src/waves.h, docs/model.md#irregular-seas) */
     int wavesSpectrum;             /* 0 regular (wavesHeight), 1 JONSWAP */
     double wavesSignificantHeight; /* Hs [m], 0 = calm */
     double wavesPeakPeriod;        /* Tp [s] */
@@ -376,7 +378,7 @@ typedef struct {
 
 typedef struct fc_Model fc_Model;
 
-/* The hull: mesh, hierarchy and static equilibrium (hull.h). Read-only once
+/* The hull: mesh, hierarchy and static equilibrium (src/hull.h). Read-only once
  * built: several models, also in other threads, may share one. */
 typedef struct fc_Hull fc_Hull;
 
