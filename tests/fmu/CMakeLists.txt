@@ -23,6 +23,21 @@ fc_fmu_test(test_feedthrough)
 fc_fmu_test(test_saturation)
 fc_fmu_test(test_step_limits)
 
+# The FMI layer sees the model library's public header only: with its include
+# directories (the FMU target's where this build makes it, otherwise
+# fc_fmi_layer's, which the platform sub-builds' FMU is compiled with) the
+# private headers of src/ are not found (public_header.cmake).
+if(TARGET FoilingCatamaran)
+  set(FC_FMI_INCLUDES $<TARGET_PROPERTY:FoilingCatamaran,INCLUDE_DIRECTORIES>)
+else()
+  set(FC_FMI_INCLUDES $<TARGET_PROPERTY:fc_fmi_layer,INTERFACE_INCLUDE_DIRECTORIES>)
+endif()
+add_test(NAME fmu.public_header_only
+  COMMAND ${CMAKE_COMMAND} -DCC=${CMAKE_C_COMPILER} "-DINCLUDES=$<JOIN:${FC_FMI_INCLUDES},|>"
+          -DPRIVATE=${PROJECT_SOURCE_DIR}/src -DWORK=${CMAKE_CURRENT_BINARY_DIR}/public_header
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/public_header.cmake)
+set_tests_properties(fmu.public_header_only PROPERTIES LABELS fmu)
+
 # Hostile files (entity amplification, a FIFO, /dev/zero, a sparse 2 GB file,
 # hostile meshes) through the FMU and through the master, each in a child
 # under a 200 MiB address-space limit; prints each case's time and memory.
