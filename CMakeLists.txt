@@ -1,7 +1,7 @@
 # foilcat: the one build. Model library (include/ its public header, src/),
 # FMI layer and packaging (fmu/), variable table and modelDescription.xml
-# (modelDescription/), C master and tools (tools/), tests (tests/, run with
-# ctest).
+# (modelDescription/), C master and tools (tools/), the benchmark
+# (benchmark/), tests (tests/, run with ctest).
 cmake_minimum_required(VERSION 3.20)
 project(foilcat VERSION 0.1.0 LANGUAGES C)
 
@@ -90,4 +90,5 @@ if(FC_PORTABLE)
 endif()
 add_subdirectory(fmu)
 add_subdirectory(tools)
+add_subdirectory(benchmark)
 add_subdirectory(tests)

@@ -3,4 +3,3 @@
 add_subdirectory(fmi_import)  # the FMI importer library, fcm_import
 add_subdirectory(master)      # the C master, foilcat
 add_subdirectory(hullgen)     # the demihull mesh generator, fc_hullgen
-add_subdirectory(bench)       # the hull pressure integration benchmark, fc_hydrobench

@@ -26,8 +26,8 @@ DOCS = sorted((ROOT / "docs").glob("*.md")) + [ROOT / "examples" / "README.md"]
 # command (as written) -> where it runs instead, and why not here
 NOT_HERE = {
     "tools/test.sh": "the suite itself (.ci/run runs it)",
-    "tools/bench/bench.sh": "its --quick form, the same script with fewer meshes and repetitions, "
-                            "runs here (the figures are the benchmark's, not a test's)",
+    "benchmark/bench.sh": "its --quick form, the same script with fewer meshes and repetitions, "
+                          "runs here (the figures are the benchmark's, not a test's)",
     "build/bin/foilcat bench": "the cli.bench_json test (the same runs, printed as JSON)",
     "ctest --test-dir build -L reference": "the reference.* tests of this suite",
     ".venv/bin/foilcat-analysis reference update":

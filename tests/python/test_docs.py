@@ -151,7 +151,7 @@ def test_citations_of_the_docs_exist():
                 bad.append(f"{rel}: docs/{name} does not exist")
             elif anchor and anchor not in anchors(target):
                 bad.append(f"{rel}: docs/{name}#{anchor}: no such section")
-        if rel.parts[0] in ("include", "src", "fmu", "tools", "tests", "resources",
+        if rel.parts[0] in ("include", "src", "fmu", "tools", "benchmark", "tests", "resources",
                             "modelDescription") and \
                 path.suffix != ".md":
             for name in BARE.findall(text):

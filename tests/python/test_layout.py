@@ -104,6 +104,6 @@ def test_no_reference_length_constant():
     bad = []
     for path in tracked("tools/*.py", "tools/*.c", "tools/*.h", "tools/*.sh"):
         for k, line in enumerate(path.read_text().splitlines(), 1):
-            if re.search(r"\b13\.45\b", line) and "bench" not in path.parts:
+            if re.search(r"\b13\.45\b", line):
                 bad.append(f"{path.relative_to(ROOT)}:{k}: {line.strip()}")
     assert not bad, bad

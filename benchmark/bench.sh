@@ -12,7 +12,7 @@
 #     100k facets written by fc_hullgen, against a streaming lower-bound
 #     pass measured in the same run (fc_hydrobench).
 #
-#   tools/bench/bench.sh [--quick] [extra foilcat options, for part 1]
+#   benchmark/bench.sh [--quick] [extra foilcat options, for part 1]
 #
 # --quick: the same program with part 2 cut down (the 1k, 4k and 16k hulls,
 # 64 evaluations, one repetition), to check that it runs; its figures are
@@ -25,7 +25,7 @@ if [ "${1:-}" = "--quick" ]; then
   HYDRO_OPTS=(--evals 64 --repeat 1)
   SIZES=(1000 4000 16000)
 fi
-ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$ROOT/tools/setup.sh" >&2
 BIN="$ROOT/build/bin"
 
