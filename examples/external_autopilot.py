@@ -3,7 +3,8 @@
 fmpy in place of the FMU's internal one.
 
     .venv/bin/python examples/external_autopilot.py [--change 30] [--speed 5] \\
-        [--plot autopilot.png] [--out autopilot.csv] [--json] [--fmu PATH]
+        [--plot autopilot.png] [--out autopilot.csv] [--json] [--fmu PATH] \\
+        [--set NAME=VALUE ...]
 
 The boat (bare hull, prescribed surge speed) sails straight; at t = 10 s the
 heading order changes by --change degrees (to port for a positive change,
@@ -76,7 +77,7 @@ class HeadingPID:
         return self.delta
 
 
-def simulate(fmu, speed, change_deg, external):
+def simulate(fmu, speed, change_deg, external, sets=()):
     """One run; returns the series {name: list} (time, heading order, rudder
     order, and the outputs read)."""
     md = read_model_description(fmu)
@@ -100,6 +101,8 @@ def simulate(fmu, speed, change_deg, external):
                            vr["autopilot.heading"], vr["rudder.command"]],
                           [speed, speed, 0.0, 0.0, 0.0])
             slave.setBoolean([vr["rudder.autopilot"]], [not external])
+            for name, value in sets:  # --set: after the script's own
+                slave.setReal([vr[name]], [value])
             slave.enterInitializationMode()
             slave.exitInitializationMode()
             pid = HeadingPID()
@@ -207,17 +210,34 @@ def main(argv=None):
     p.add_argument("--plot", metavar="PNG", help="heading, rudder and trajectory plot")
     p.add_argument("--out", metavar="CSV", help="the two runs' time series")
     p.add_argument("--json", action="store_true", help="metrics as one JSON object")
+    p.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
+                   help="a Real parameter of the FMU, set after the script's own (e.g. "
+                        "solver.maxStep=0.02); repeatable")
     a = p.parse_args(argv)
     if not os.path.isfile(a.fmu):
         print(f"external_autopilot: FMU not found: {a.fmu} (build it with tools/setup.sh)",
               file=sys.stderr)
         return 1
+    reals = {v.name for v in read_model_description(a.fmu).modelVariables
+             if v.type == "Real" and v.causality == "parameter"}
+    sets = []
+    for text in a.set:
+        name, _, value = text.partition("=")
+        try:
+            number = float(value)
+        except ValueError:
+            number = None
+        if name not in reals or number is None or not math.isfinite(number):
+            print(f"external_autopilot: --set {text}: expected NAME=VALUE, NAME a Real parameter "
+                  f"of the FMU and VALUE a finite number", file=sys.stderr)
+            return 2
+        sets.append((name, number))
     if not (0.0 < abs(a.change) < 180.0):
         print(f"external_autopilot: --change must be within (-180, 180) deg and not 0, "
               f"got {a.change:g}", file=sys.stderr)
         return 2
-    runs = {"external": simulate(a.fmu, a.speed, a.change, True),
-            "internal": simulate(a.fmu, a.speed, a.change, False)}
+    runs = {"external": simulate(a.fmu, a.speed, a.change, True, sets),
+            "internal": simulate(a.fmu, a.speed, a.change, False, sets)}
     result = {k: metrics(s, a.change) for k, s in runs.items()}
     if a.out:
         write_csv(runs, a.out)

@@ -105,6 +105,16 @@ def test_external_autopilot(fmu_path, tmp_path):
     same_as_out("external_autopilot", r.stdout)
 
 
+def test_external_autopilot_set_refuses_what_is_not_a_real_parameter(fmu_path):
+    """--set takes a Real parameter and a finite number; anything else is
+    refused with status 2, naming the argument, before any run."""
+    for arg in ("solver.maxStp=0.02", "rudder.autopilot=1", "solver.maxStep=fast",
+                "solver.maxStep=nan", "attitude.yaw=0"):
+        r = subprocess.run([sys.executable, str(EXAMPLES / "external_autopilot.py"), "--fmu",
+                            fmu_path, "--set", arg], capture_output=True, text=True, timeout=60)
+        assert r.returncode == 2 and f"--set {arg}:" in r.stderr and not r.stdout, (arg, r.stderr)
+
+
 def test_external_autopilot_summary_in_the_readme():
     """The plain summary examples/README.md quotes is the script's, of the
     metrics of its .out (which the test above compares with a run)."""

@@ -493,6 +493,28 @@ def test_interrupted_sweep_keeps_its_rows_and_resumes(sig, fmu_path, tmp_path):
     assert not pathlib.Path(f"{out}.journal").exists()
 
 
+def test_set_on_the_command_line(fmu_path, tmp_path):
+    """--set NAME=VALUE sets an FMU variable in every case after the file's
+    (the cases' master commands show it, replacing the file's value); a
+    variable the FMU lacks, a value of the wrong type or not in TOML, and a
+    variable the runner drives from a key are refused, naming them."""
+    f = straight_sweep(tmp_path / "two.toml", [4.0, 5.0], 1.0,
+                       '[grid.set]\n"solver.maxStep" = 0.02\n')
+    r = run([f, "--fmu", fmu_path, "--dry-run", "--set", "solver.maxStep=0.0500000001",
+             "--set", "rudder.autopilot=false"])
+    lines = r.stdout.splitlines()
+    assert len(lines) == 2 and all(x.endswith("--set solver.maxStep=0.0500000001 "
+                                              "--set rudder.autopilot=false") for x in lines), lines
+    assert all("solver.maxStep=0.02" not in x for x in lines), lines
+    for arg, message in (("solver.maxStp=1", "the FMU has no variable 'solver.maxStp'"),
+                         ("rudder.autopilot=1", "a Boolean variable, got 1"),
+                         ("solver.maxStep=abc", "'abc' is not a TOML value"),
+                         ("solver.maxStep", "expected NAME=VALUE"),
+                         ("initial.speed=3", "set by the runner from the key 'speed'")):
+        r = run([f, "--fmu", fmu_path, "--dry-run", "--set", arg], check=False)
+        assert r.returncode == 2 and message in r.stderr, (arg, r.stderr)
+
+
 def test_signal_while_a_row_is_recorded(fmu_path, tmp_path, monkeypatch):
     """SIGTERM between a case's journal line and its row in the runner's
     table (sent from inside the journal's write, so the timing is certain):

@@ -71,22 +71,22 @@ def out_path(name):
     return ROOT / EXAMPLES[name][0]
 
 
-def argv(name, fmu=None, master=None):
+def argv(name, fmu=None, master=None, extra=()):
     """The example's command as an argument list, run from any folder: the
-    project's programs and examples/ by their absolute paths, and the FMU
-    (and the master) under test."""
+    project's programs and examples/ by their absolute paths, `extra`
+    arguments, and the FMU (and the master) under test."""
     words = shlex.split(EXAMPLES[name][1])
     head = {".venv/bin/python": [sys.executable],
             ".venv/bin/foilcat-analysis": [sys.executable, "-m", "foilcat_analysis"],
             "build/bin/foilcat": [master or default_master()]}[words[0]]
     rest = [str(ROOT / w) if w.startswith("examples/") else w for w in words[1:]]
-    return head + rest + ["--fmu", fmu or default_fmu()]
+    return head + rest + list(extra) + ["--fmu", fmu or default_fmu()]
 
 
-def run(name, fmu=None, master=None):
+def run(name, fmu=None, master=None, extra=()):
     """The example's output now, as its command prints (or writes) it."""
     with tempfile.TemporaryDirectory(prefix=f"foilcat-example-{name}-") as tmp:
-        cmd = argv(name, fmu, master)
+        cmd = argv(name, fmu, master, extra)
         r = subprocess.run(cmd, capture_output=True, text=True, timeout=900, cwd=tmp)
         if r.returncode != 0:
             raise RuntimeError(f"{EXAMPLES[name][1]}: exit {r.returncode}: "
@@ -139,6 +139,9 @@ def values(kind, text):
     return out
 
 
+TOLERANCE_LINE = "# tolerance: "
+
+
 def stored(text):
     """The output of a .out: its text without the leading `#` lines."""
     lines = text.splitlines(keepends=True)
@@ -147,20 +150,50 @@ def stored(text):
     return "".join(lines)
 
 
+def stored_tolerance(text):
+    """{case: {"metrics": {key: absolute tolerance}}}: the values of a .out
+    with a wider tolerance of their own (its `# tolerance:` line)."""
+    for line in text.splitlines():
+        if not line.startswith("#"):
+            break
+        if line.startswith(TOLERANCE_LINE):
+            return json.loads(line[len(TOLERANCE_LINE):])
+    return {}
+
+
 def differences(name, output, expected=None):
     """[(case, key, old, new)] of an example's `output` (what its command
-    printed or wrote) against its .out (or the `expected` .out text)."""
+    printed or wrote) against its .out (or the `expected` .out text), each
+    value within the reference results' TOLERANCE or its own wider one."""
     kind = EXAMPLES[name][2]
     if expected is None:
         expected = out_path(name).read_text()
-    return reference.differences(values(kind, stored(expected)), values(kind, output),
-                                 reference.TOLERANCE)
+    old = values(kind, stored(expected))
+    for case, tol in stored_tolerance(expected).items():
+        if case in old:
+            old[case]["tolerance"] = tol
+    return reference.differences(old, values(kind, output), reference.TOLERANCE)
+
+
+def widened(name, output, fmu=None, master=None):
+    """The wider tolerances of an output's values, as the reference results
+    have them (reference.widen): the example rerun with the solver's largest
+    step changed by 1e-9 relative both ways (reference.PERTURBATIONS), and a
+    value that moved more than TOLERANCE allows given SPREAD times its move.
+    Some outputs amplify the least difference (an autopilot's overshoot, a
+    foiler's pitch in a limit cycle), so that another build of the same
+    code passes."""
+    kind = EXAMPLES[name][2]
+    perturbed = [values(kind, run(name, fmu, master, p)) for p in reference.PERTURBATIONS]
+    base = reference.widen(values(kind, output), perturbed)
+    return {case: entry["tolerance"] for case, entry in base.items() if "tolerance" in entry}
 
 
 def stale_message(name, diffs):
     """What a test prints when an example's output is not its .out."""
     lines = [f"{EXAMPLES[name][0]}: {len(diffs)} value(s) moved beyond the tolerance "
-             f"(rel {reference.TOLERANCE['rel']:g}, abs {reference.TOLERANCE['abs']:g}):"]
+             f"(rel {reference.TOLERANCE['rel']:g}, abs {reference.TOLERANCE['abs']:g}, or the "
+             f"value's own on the .out's tolerance line):"]
     for case, key, x, y in diffs[:40]:
         lines.append(f"  {case}: {key}: {x!r} -> {y!r}")
     lines.append(f"a change meant to move it updates the .out (`{UPDATE} {name}`) in the same "
@@ -168,13 +201,16 @@ def stale_message(name, diffs):
     return "\n".join(lines)
 
 
-def render(name, output):
-    """The .out text of an output: the command, then the output without the
-    SKIPPED fields (JSON indented)."""
+def render(name, output, tolerance=None):
+    """The .out text of an output: the command, the values' own wider
+    tolerances (when any), then the output without the SKIPPED fields (JSON
+    indented)."""
     kind = EXAMPLES[name][2]
     head = (f"# {EXAMPLES[name][1]}\n"
             f"# written by `{UPDATE} {name}` (examples/README.md), without the machine's "
             f"{', '.join(SKIPPED)}\n")
+    if tolerance:
+        head += TOLERANCE_LINE + json.dumps(tolerance, sort_keys=True) + "\n"
     if kind == "json":
         body = json.dumps(to_jsonable(_strip(json.loads(output))), indent=1) + "\n"
     else:
@@ -218,8 +254,9 @@ def update(names, fmu=None, master=None):
         output = run(name, fmu, master)
         path = out_path(name)
         diffs = differences(name, output) if path.is_file() else []
+        tolerance = widened(name, output, fmu, master)
         with replaced(path) as f:
-            f.write(render(name, output))
+            f.write(render(name, output, tolerance))
         if diffs:
             say(f"examples: {name}: wrote {EXAMPLES[name][0]}; {len(diffs)} value(s) moved:")
             reference.show(diffs, limit=200)

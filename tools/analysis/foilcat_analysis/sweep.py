@@ -869,6 +869,9 @@ def main(argv=None):
     ap.add_argument("--filter", action="append", default=[], metavar="KEY=VALUE",
                     help="run only the cases with this parameter value (repeatable)")
     ap.add_argument("--limit", type=int, help="run only the first N cases (after --filter)")
+    ap.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
+                    help="an FMU variable for every case, after the file's (as the master's "
+                         "--set; VALUE in TOML: 0.02, true, \"text\"); repeatable")
     ap.add_argument("--stop-time", type=float,
                     help="override every case's stop time, s (quick checks)")
     ap.add_argument("--resume", action="store_true",
@@ -934,6 +937,25 @@ def main(argv=None):
     if a.stop_time is not None:
         for c in cases:
             c["stop_time"] = a.stop_time
+    if a.set:
+        variables = fmu_variables(sweep["fmu"])
+        for text in a.set:
+            name, eq, value = text.partition("=")
+            if not eq:
+                return fail(f"--set {text}: expected NAME=VALUE")
+            try:
+                v = tomllib.loads(f"v = {value}")["v"]
+            except tomllib.TOMLDecodeError:
+                return fail(f"--set {text}: '{value}' is not a TOML value (a number, true or "
+                            f"false, a quoted string)")
+            if name in DRIVEN:
+                return fail(f"--set {name}: set by the runner from the key '{DRIVEN[name]}'")
+            try:
+                _check_set_value(f"--set {name}", name, v, variables)
+            except SweepFileError as e:
+                return fail(str(e))
+            for c in cases:
+                c["set"] = [(n, x) for n, x in c["set"] if n != name] + [(name, v)]
     if not cases:
         return fail(f"{a.sweep}: no case left after --filter")
     print(f"sweep: {sweep['title']}: {len(cases)} of {len(sweep['cases'])} cases, FMU "
