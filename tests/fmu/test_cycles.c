@@ -45,9 +45,11 @@ int main(int argc, char **argv)
             ft_run_steps(&t, in, 0.0, 0.05, 20, &z, 1, rec);
             FT_STATUS(&t, fmu->fmi.Terminate(in->c), fmi2OK, "fmi2Terminate");
         }
+        struct stat st;
+        CHECK_TRUE(&t, stat(dir, &st) == 0, "cycle %d: the FMU's folder %s is not there while it is open", k,
+                   dir);
         ft_free(&t, in);
         fcm_close(fmu);
-        struct stat st;
         CHECK_TRUE(&t, stat(dir, &st) != 0, "cycle %d: %s is still there after fcm_close", k, dir);
         const int fds = openDescriptors();
         if (k == 0) fdsFirst = fds;

@@ -1,4 +1,4 @@
-"""The layout the README's table describes, as the code has it: no Python
+"""The layout docs/interface.md#layout describes, as the code has it: no Python
 file edits sys.path; the analysis package's modules import one way (no
 cycle), from the command line down to the metrics; one module plots
 (matplotlib is imported by foilcat_analysis.plots only) and one formats table

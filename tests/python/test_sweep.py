@@ -496,8 +496,9 @@ def test_interrupted_sweep_keeps_its_rows_and_resumes(sig, fmu_path, tmp_path):
 def test_set_on_the_command_line(fmu_path, tmp_path):
     """--set NAME=VALUE sets an FMU variable in every case after the file's
     (the cases' master commands show it, replacing the file's value); a
-    variable the FMU lacks, a value of the wrong type or not in TOML, and a
-    variable the runner drives from a key are refused, naming them."""
+    variable the FMU lacks, an output, a value of the wrong type, not finite
+    or not in TOML, and a variable the runner drives from a key are refused,
+    naming them."""
     f = straight_sweep(tmp_path / "two.toml", [4.0, 5.0], 1.0,
                        '[grid.set]\n"solver.maxStep" = 0.02\n')
     r = run([f, "--fmu", fmu_path, "--dry-run", "--set", "solver.maxStep=0.0500000001",
@@ -509,6 +510,8 @@ def test_set_on_the_command_line(fmu_path, tmp_path):
     for arg, message in (("solver.maxStp=1", "the FMU has no variable 'solver.maxStp'"),
                          ("rudder.autopilot=1", "a Boolean variable, got 1"),
                          ("solver.maxStep=abc", "'abc' is not a TOML value"),
+                         ("solver.maxStep=nan", "a Real variable, got nan (a finite number)"),
+                         ("attitude.yaw=0.1", "'attitude.yaw' is an output, not a parameter or input"),
                          ("solver.maxStep", "expected NAME=VALUE"),
                          ("initial.speed=3", "set by the runner from the key 'speed'")):
         r = run([f, "--fmu", fmu_path, "--dry-run", "--set", arg], check=False)

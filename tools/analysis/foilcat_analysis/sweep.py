@@ -189,7 +189,11 @@ def _check_set_value(where, name, v, variables):
                              f"modelDescription.xml)")
     if isinstance(v, (list, dict)):
         raise SweepFileError(f"{where}: expected a value, got {type(v).__name__}")
-    type_ = variables[name]
+    type_, causality = variables[name]
+    if causality not in ("parameter", "input"):
+        raise SweepFileError(f"{where}: '{name}' is an {causality}, not a parameter or input")
+    if type_ == "Real" and isinstance(v, float) and not math.isfinite(v):
+        raise SweepFileError(f"{where}: a Real variable, got {v!r} (a finite number)")
     if (type_ == "Boolean") != isinstance(v, bool) or (type_ == "String") != isinstance(v, str):
         raise SweepFileError(f"{where}: a {type_} variable, got {v!r}")
     if type_ in ("Integer", "Enumeration") and not isinstance(v, int):
@@ -223,11 +227,11 @@ def _param_table(where, table, variables, allow_lists):
 
 
 def fmu_variables(fmu):
-    """{name: type} of the FMU's model variables."""
+    """{name: (type, causality)} of the FMU's model variables."""
     from fmpy import read_model_description
 
     md = read_model_description(fmu)
-    return {v.name: v.type for v in md.modelVariables}
+    return {v.name: (v.type, v.causality) for v in md.modelVariables}
 
 
 def load_sweep(path, fmu=None):
@@ -1020,29 +1024,29 @@ def _run(a, sweep, cases, fail):
     code, why = EXIT_OK, None
     old_handlers = {sig: signal.signal(sig, on_signal) for sig in EXIT_SIGNAL}
     try:
-        if todo:
-            run_sweep(todo, sweep["fmu"], a.scheduler, a.workers, a.ship_fmu,
-                      not a.no_progress, add, a.case_timeout, a.worker_grace)
-    except KeyboardInterrupt as e:
-        signum = e.signum if isinstance(e, Stopped) else signal.SIGINT
-        code, why = EXIT_SIGNAL[signum], f"stopped by {signal.Signals(signum).name}"
-    except WorkersLost as e:
-        code, why = EXIT_WORKERS, f"every worker is gone: {e}"
-    except OutputError as e:
-        code, why = EXIT_OUTPUT, str(e)
-    except OSError as e:  # no scheduler at that address, or it went away
-        code, why = EXIT_CLUSTER, (f"--scheduler {a.scheduler}: {e}" if a.scheduler else
-                                   f"the local cluster: {e}")
-    finally:
-        for sig, handler in old_handlers.items():
-            signal.signal(sig, handler)
-    # what finished is written, whatever ended the run; a signal now would
-    # only cut the writing short
-    old = {sig: signal.signal(sig, signal.SIG_IGN) for sig in EXIT_SIGNAL}
-    try:
+        try:
+            if todo:
+                run_sweep(todo, sweep["fmu"], a.scheduler, a.workers, a.ship_fmu,
+                          not a.no_progress, add, a.case_timeout, a.worker_grace)
+        except KeyboardInterrupt as e:
+            signum = e.signum if isinstance(e, Stopped) else signal.SIGINT
+            code, why = EXIT_SIGNAL[signum], f"stopped by {signal.Signals(signum).name}"
+        except WorkersLost as e:
+            code, why = EXIT_WORKERS, f"every worker is gone: {e}"
+        except OutputError as e:
+            code, why = EXIT_OUTPUT, str(e)
+        except OSError as e:  # no scheduler at that address, or it went away
+            code, why = EXIT_CLUSTER, (f"--scheduler {a.scheduler}: {e}" if a.scheduler else
+                                       f"the local cluster: {e}")
+        finally:
+            # what finished is written, whatever ended the run; a signal now
+            # would only cut the writing short (from this runner's handler
+            # straight to SIG_IGN: never the default one, which would kill it)
+            for sig in EXIT_SIGNAL:
+                signal.signal(sig, signal.SIG_IGN)
         return _keep(a, journal, rows, len(cases), code, why, t0)
     finally:
-        for sig, handler in old.items():
+        for sig, handler in old_handlers.items():
             signal.signal(sig, handler)
 
 
