@@ -4,7 +4,8 @@
   test's modelDescription.xml (its --check), and it lists every name that
   docs/interface.md fixes (the lists of test_model_description.py);
 - every Python block of docs/usage.md marked `<!-- doc-test -->` runs, against
-  the FMU under test, and prints what the block says it prints;
+  the FMU under test, and prints what the block says it prints (its expect
+  pattern, and each `quoted` output of the "prints ..." sentence after it);
 - the relative links between the docs point at files and sections that exist;
 - every docs/ path and section cited anywhere exists, and nothing cites
   material outside the repository or an issue number.
@@ -80,6 +81,45 @@ def doc_snippets():
     return [(m.group(2), m.group(1)) for m in DOC_TEST.finditer(text)]
 
 
+def printed_quotes(after):
+    """The `quoted` outputs of the sentence "prints `...` and `...`." that
+    follows a block (up to its first full stop outside backticks)."""
+    after = after.lstrip()
+    if not after.startswith("prints"):
+        return []
+    quotes, inside, start = [], False, 0
+    for i, ch in enumerate(after):
+        if ch == "`":
+            if inside:
+                quotes.append(after[start:i])
+            inside, start = not inside, i + 1
+        elif not inside and ch == "." and (i + 1 == len(after) or after[i + 1].isspace()):
+            break
+    return quotes
+
+
+def doc_printed():
+    text = (DOCS / "usage.md").read_text()
+    return [printed_quotes(text[m.end():]) for m in DOC_TEST.finditer(text)]
+
+
+def quote_pattern(quote):
+    """A quoted output as a pattern: line breaks of the Markdown are spaces,
+    '...' stands for what differs from run to run (a folder, the rest)."""
+    parts = [" ".join(part.split()) for part in quote.split("...")]
+    return ".*?".join(re.escape(part) for part in parts)
+
+
+def test_printed_quotes_are_read():
+    """The sentence after a block gives its outputs, and a stale figure in
+    one of them does not match the output it quotes."""
+    quotes = printed_quotes("\nprints `a = 1.0 s` and `b: .../x.xml\n2.5 deg`. `c()` is other text.")
+    assert quotes == ["a = 1.0 s", "b: .../x.xml\n2.5 deg"]
+    assert re.search(quote_pattern(quotes[1]), "b: /tmp/q/x.xml 2.5 deg")
+    assert not re.search(quote_pattern(quotes[1]), "b: /tmp/q/x.xml 2.4 deg")
+    assert all(doc_printed()), "every doc-test block says what it prints"
+
+
 def test_usage_has_snippets():
     assert len(doc_snippets()) >= 2
 
@@ -95,6 +135,10 @@ def test_usage_snippet_runs(index, fmu_path, tmp_path):
     assert r.returncode == 0, f"docs/usage.md snippet {index + 1} failed:\n{code}\n{r.stdout}\n{r.stderr}"
     if expect:
         assert re.search(expect, r.stdout), f"snippet {index + 1}: /{expect}/ not in its output:\n{r.stdout}"
+    printed = " ".join(r.stdout.split())
+    for quote in doc_printed()[index]:
+        assert re.search(quote_pattern(quote), printed), \
+            f"snippet {index + 1}: docs/usage.md says it prints `{quote}`, not in its output:\n{r.stdout}"
 
 
 def slug(heading):
