@@ -173,6 +173,7 @@ typedef struct {
     char *err;
     size_t errSize;
     bool seen[NLEAF];
+    long line[NLEAF]; /* where each leaf was read, for the checks after the walk */
     fc_Config *cfg;
     double *numberOut; /* where a number goes instead of its member (table rows) */
 } LoadCtx;
@@ -284,8 +285,9 @@ static bool parseLeaf(LoadCtx *ctx, xmlNode *node, const Leaf *leaf)
     }
     v *= factor;
     if (v < leaf->min || v > leaf->max) {
-        fc_SetError(ctx->err, ctx->errSize, "%s:%ld: element <%s>: %g %s is outside [%g, %g] %s", ctx->file, line,
-                    leaf->path, v, leaf->unit, leaf->min, leaf->max, leaf->unit);
+        const char *u = strcmp(leaf->unit, "1") == 0 ? "" : leaf->unit; /* a count or a ratio: no unit */
+        fc_SetError(ctx->err, ctx->errSize, "%s:%ld: element <%s>: %g%s%s is outside [%g, %g]%s%s", ctx->file, line,
+                    leaf->path, v, u[0] ? " " : "", u, leaf->min, leaf->max, u[0] ? " " : "", u);
         goto done;
     }
     *(ctx->numberOut ? ctx->numberOut : (double *)((char *)ctx->cfg + leaf->offset)) = v;
@@ -332,6 +334,28 @@ static bool parseTablePoint(LoadCtx *ctx, xmlNode *node, const Leaf *leaf)
     return ok;
 }
 
+/* The line of the deepest element of `path` (a/b/c) present below root:
+ * where a missing element belongs (its group's line, else the root's). */
+static long presentLine(xmlNode *root, const char *path)
+{
+    xmlNode *at = root;
+    const char *p = path;
+    for (;;) {
+        const char *slash = strchr(p, '/');
+        if (!slash) break; /* the last component is the missing element itself */
+        size_t n = (size_t)(slash - p);
+        xmlNode *child = NULL;
+        for (xmlNode *c = at->children; c && !child; c = c->next)
+            if (c->type == XML_ELEMENT_NODE && strlen((const char *)c->name) == n &&
+                strncmp((const char *)c->name, p, n) == 0)
+                child = c;
+        if (!child) break;
+        at = child;
+        p = slash + 1;
+    }
+    return (long)xmlGetLineNo(at);
+}
+
 static bool walk(LoadCtx *ctx, xmlNode *parent, const char *prefix)
 {
     for (xmlNode *node = parent->children; node; node = node->next) {
@@ -372,6 +396,7 @@ static bool walk(LoadCtx *ctx, xmlNode *parent, const char *prefix)
                 return false;
             }
             ctx->seen[index] = true;
+            ctx->line[index] = (long)xmlGetLineNo(node);
             if (!parseLeaf(ctx, node, leaf)) return false;
         } else if (!leaf && isGroup(path)) {
             if (!walk(ctx, node, path)) return false;
@@ -521,7 +546,7 @@ fc_Status fc_ConfigLoadMemory(const char *path, const char *text, size_t size, f
     if (!walk(ctx, root, "")) goto done;
     for (size_t i = 0; i < NLEAF; i++)
         if (!ctx->seen[i]) {
-            fc_SetError(err, errSize, "%s:%ld: element <%s> is missing", path, (long)xmlGetLineNo(root),
+            fc_SetError(err, errSize, "%s:%ld: element <%s> is missing", path, presentLine(root, SCHEMA[i].path),
                         SCHEMA[i].path);
             goto done;
         }
@@ -539,9 +564,18 @@ fc_Status fc_ConfigLoadMemory(const char *path, const char *text, size_t size, f
         }
         cfg->rudder.strips = (int)cfg->rudder.stripsValue;
         cfg->foil.strips = (int)cfg->foil.stripsValue;
-        if ((double)cfg->rudder.strips != cfg->rudder.stripsValue ||
-            (double)cfg->foil.strips != cfg->foil.stripsValue) {
-            fc_SetError(err, errSize, "%s: <rudder/strips> and <foils/strips> must be whole numbers", path);
+        const struct {
+            const char *leaf;
+            int strips;
+            double value;
+        } counts[2] = {{"rudder/strips", cfg->rudder.strips, cfg->rudder.stripsValue},
+                       {"foils/strips", cfg->foil.strips, cfg->foil.stripsValue}};
+        for (int k = 0; k < 2; k++) {
+            if ((double)counts[k].strips == counts[k].value) continue;
+            size_t index = 0;
+            findLeaf(counts[k].leaf, &index);
+            fc_SetError(err, errSize, "%s:%ld: element <%s>: %g is not a whole number of strips", path,
+                        ctx->line[index], counts[k].leaf, counts[k].value);
             goto done;
         }
     }
@@ -570,9 +604,11 @@ fc_Status fc_ConfigValidate(const fc_Config *cfg, char *err, size_t errSize)
         fc_SetError(err, errSize, "%s: the composite inertia about G is not positive definite", file);
         return FC_ERROR;
     }
+    static const char *const actuatorName[FC_ACT_COUNT] = {"rudder", "rake", "tfoil", "wing"};
     for (int i = 0; i < FC_ACT_COUNT; i++)
         if (!(cfg->actuator[i].min < cfg->actuator[i].max)) {
-            fc_SetError(err, errSize, "%s: actuator %d: min must be below max", file, i);
+            fc_SetError(err, errSize,
+                        "%s: <actuators/%s/min> (%g rad) must be below <actuators/%s/max> (%g rad)", file, actuatorName[i], cfg->actuator[i].min, actuatorName[i], cfg->actuator[i].max);
             return FC_ERROR;
         }
     return FC_OK;

@@ -109,6 +109,22 @@ int main(void)
 
     const char *missing[] = {"<environment/gravity>", "missing"};
     expectError(&c, base, "<gravity unit=\"m/s2\">9.81</gravity>", "", missing, 2, false);
+    /* a missing element is placed at its group's line, not at <yacht>'s */
+    {
+        char line[32];
+        snprintf(line, sizeof line, ":%d:", lineOf(base, "<environment>"));
+        const char *missingAt[] = {"<environment/gravity> is missing", line};
+        expectError(&c, base, "<gravity unit=\"m/s2\">9.81</gravity>", "", missingAt, 2, false);
+        snprintf(line, sizeof line, ":%d:", lineOf(base, "<rudder>\n    <x unit")); /* the rudder, not its actuator */
+        const char *missingRudder[] = {"<rudder/chord> is missing", line};
+        expectError(&c, base, "<chord unit=\"m\">0.22</chord>", "", missingRudder, 2, false);
+    }
+    /* a fractional count of strips: the element, its line and the value */
+    const char *strips[] = {"<rudder/strips>", "8.5 is not a whole number"};
+    expectError(&c, base, "<strips unit=\"1\">8</strips>", "<strips unit=\"1\">8.5</strips>", strips, 2, true);
+    /* a count out of range reads as a number, without a unit "1" after it */
+    const char *count[] = {"<rudder/strips>: 0 is outside [1, 200]"};
+    expectError(&c, base, "<strips unit=\"1\">8</strips>", "<strips unit=\"1\">0</strips>", count, 1, true);
     const char *malformed[] = {"cannot read"};
     expectError(&c, base, "</environment>", "", malformed, 1, false);
     const char *range[] = {"<environment/waterDensity>", "outside"};
@@ -134,7 +150,7 @@ int main(void)
     expectError(&c, base, "<enabled>false</enabled>", "<enabled>no</enabled>", boolean, 2, true);
     const char *root[] = {"root element"};
     expectError(&c, base, "<yacht>|</yacht>", "<boat>|</boat>", root, 1, false);
-    const char *limits[] = {"min must be below max"};
+    const char *limits[] = {"<actuators/rudder/min> (0 rad) must be below <actuators/rudder/max> (0 rad)"};
     expectError(&c, base, "<min unit=\"deg\">-35</min>|<max unit=\"deg\">35</max>",
                 "<min unit=\"deg\">0</min>|<max unit=\"deg\">0</max>", limits, 1, false);
 
