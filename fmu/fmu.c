@@ -34,10 +34,6 @@
  * solver.maxEvaluations bounds the work of each call). */
 #define FC_MAX_COMMUNICATION_STEP 3600.0
 
-/* The mesh's length and width (its extent in x and y) may differ from the
- * configuration's <dimensions> by this fraction before a warning. */
-#define FC_DIMENSION_TOLERANCE 0.10
-
 /* ------------------------------------------------------------- variables */
 
 typedef enum { PARAMETER, INPUT, OUTPUT } Causality;

@@ -571,6 +571,23 @@ fail:
     return NULL;
 }
 
+/* Appended to a refusal of the floating hull: a mesh whose length or width
+ * is far from <dimensions> (in millimetres, say) is the likely cause. */
+static void dimensionHint(const fc_Hull *h, const fc_Config *cfg, char *err, size_t errSize)
+{
+    const double dims[2] = {cfg->length, cfg->width};
+    const char *const dimName[2] = {"length", "width"};
+    size_t used = strlen(err);
+    for (int k = 0; k < 2 && used + 1 < errSize; k++) {
+        const double extent = h->mesh.hi[k] - h->mesh.lo[k];
+        if (!(fabs(extent - dims[k]) > FC_DIMENSION_TOLERANCE * dims[k])) continue;
+        snprintf(err + used, errSize - used,
+                 " (the mesh's %s is %.6g m, but <dimensions/%s> says %.6g m: is the mesh in metres?)", dimName[k],
+                 extent, dimName[k], dims[k]);
+        return;
+    }
+}
+
 fc_Hull *fc_HullFromMesh(fc_Mesh *mesh, const fc_Config *cfg, char *err, size_t errSize)
 {
     const char *name = cfg->meshFile[0] ? cfg->meshFile : "hull mesh";
@@ -584,7 +601,10 @@ fc_Hull *fc_HullFromMesh(fc_Mesh *mesh, const fc_Config *cfg, char *err, size_t 
     }
     Statics st = {h, ws, {0}, cfg->env.waterDensity, cfg->env.gravity, mp.mass, cfg->length};
     double x[3];
-    if (!solveEquilibrium(&st, name, x, err, errSize)) goto fail;
+    if (!solveEquilibrium(&st, name, x, err, errSize)) {
+        dimensionHint(h, cfg, err, errSize);
+        goto fail;
+    }
     h->zEq = x[0];
     h->rollEq = x[1];
     h->pitchEq = x[2];
@@ -599,6 +619,7 @@ fc_Hull *fc_HullFromMesh(fc_Mesh *mesh, const fc_Config *cfg, char *err, size_t 
     if (!(h->wettedRest > 0.0) || !(h->linear.heave > 0.0) || !(h->linear.roll > 0.0) || !(h->linear.pitch > 0.0)) {
         fc_SetError(err, errSize, "%s: the floating hull is not statically stable (C33 %g, C44 %g, C55 %g)", name,
                     h->linear.heave, h->linear.roll, h->linear.pitch);
+        dimensionHint(h, cfg, err, errSize);
         goto fail;
     }
     fc_HydroWorkspaceDestroy(ws);

@@ -404,6 +404,12 @@ void fc_HullSourceFree(fc_HullSource *src);
 /* fc_HullCreate from a source read by fc_HullSourceRead for cfg. */
 fc_Hull *fc_HullFromSource(const fc_Config *cfg, const fc_HullSource *src, char *err, size_t errSize);
 
+/* The mesh's length and width (its extent in x and y) may differ from the
+ * configuration's <dimensions> by this fraction: beyond it the FMU warns, and
+ * a hull that does not float says so (a mesh in other units, or of another
+ * boat). */
+#define FC_DIMENSION_TOLERANCE 0.10
+
 /* What the mesh gives at static equilibrium, for messages and reports. */
 typedef struct {
     int facets, shells;

@@ -1,6 +1,7 @@
 /* The FMU refuses a bad hull mesh instead of running with it: fmi2Instantiate
  * returns NULL, naming the mesh file and the problem, when the default
- * configuration's mesh is broken (empty, truncated binary, open, flipped);
+ * configuration's mesh is broken (empty, truncated binary, open, flipped, in
+ * millimetres: its message points at the units);
  * and fmi2SetString of `config` to a configuration with a broken mesh is an
  * fmi2Error that keeps the previous configuration, with which the instance
  * still initialises and runs. */
@@ -40,6 +41,27 @@ static void writePrefix(const char *from, const char *to, long size)
         int ch = fgetc(in);
         if (ch == EOF) break;
         fputc(ch, out);
+    }
+    fclose(in);
+    fclose(out);
+}
+
+/* a binary STL with every coordinate times `factor` (a mesh in other units) */
+static void writeScaled(const char *from, const char *to, float factor)
+{
+    FILE *in = fopen(from, "rb"), *out = fopen(to, "wb");
+    if (!in || !out) ft_fatal("cannot copy '%s'", from);
+    unsigned char head[84], facet[50];
+    if (fread(head, 1, sizeof head, in) != sizeof head) ft_fatal("'%s' is not a binary STL", from);
+    fwrite(head, 1, sizeof head, out);
+    while (fread(facet, 1, sizeof facet, in) == sizeof facet) {
+        for (int k = 3; k < 12; k++) { /* the three vertices after the normal, little-endian floats */
+            float v;
+            memcpy(&v, facet + 4 * k, sizeof v);
+            v *= factor;
+            memcpy(facet + 4 * k, &v, sizeof v);
+        }
+        fwrite(facet, 1, sizeof facet, out);
     }
     fclose(in);
     fclose(out);
@@ -87,6 +109,8 @@ int main(int argc, char **argv)
         {"truncated", "truncated"},
         {"open", "open edge"},
         {"flipped", "flipped"},
+        /* the shipped hull in millimetres: no equilibrium, and the message says why */
+        {"millimetres", "the mesh's length is 13450 m, but <dimensions/length> says 13.45 m: is the mesh in metres?"},
     };
     for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
         fc_TestCase(&t, cases[i].what);
@@ -94,6 +118,7 @@ int main(int argc, char **argv)
         if (strcmp(cases[i].what, "truncated") == 0) writePrefix(good, stl, 84 + 50 * 10 + 7);
         if (strcmp(cases[i].what, "open") == 0) writeText(stl, OPEN_STL);
         if (strcmp(cases[i].what, "flipped") == 0) writeText(stl, FLIPPED_STL);
+        if (strcmp(cases[i].what, "millimetres") == 0) writeScaled(good, stl, 1000.0f);
 
         /* the default configuration's mesh is broken: no instance */
         ft_inst *in = ft_new(fmu, "bad-mesh", fmi2CoSimulation, NULL, uri, 0);
