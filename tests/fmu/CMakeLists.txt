@@ -132,6 +132,9 @@ fc_cli_test(bad_foils --fail "--foils expects none, L or V"
   -- ${FOILCAT} straight --foils X)
 fc_cli_test(bad_step --fail "--step"
   -- ${FOILCAT} straight --step -1)
+# the count of steps as a figure with its limit, not a 14-digit (or 300-digit) integer
+fc_cli_test(too_many_steps --fail "too many communication steps: 2e\\+13 steps of 0\\.05 s from t = 0 to 1e\\+12 s, over the limit of 1e\\+08"
+  -- ${FOILCAT} straight --stop-time 1e12)
 fc_cli_test(bad_dof --fail "--dof expects heave, roll or pitch"
   -- ${FOILCAT} decay --dof yaw)
 # one fmi2DoStep is bounded: a step over 3600 s refused at once, one over the

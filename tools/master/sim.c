@@ -326,8 +326,12 @@ int fcm_run(const fcm_fmu *fmu, const fcm_run_config *cfg, fcm_series *out, char
     }
     double steps_d = ceil((cfg->stop - cfg->start) / cfg->step - 1e-9);
     if (steps_d < 1.0) steps_d = 1.0;
-    if (steps_d > 1e8) {
-        fcm_seterr(err, errlen, "too many communication steps (%.0f)", steps_d);
+    const double max_steps = 1e8;
+    if (steps_d > max_steps) {
+        fcm_seterr(err, errlen,
+                   "too many communication steps: %.6g steps of %g s from t = %g to %g s, over the limit of %g "
+                   "(a longer step or an earlier stop time)",
+                   steps_d, cfg->step, cfg->start, cfg->stop, max_steps);
         return -1;
     }
     size_t nsteps = (size_t)steps_d;
