@@ -16,6 +16,7 @@ add_library(foilcat_model STATIC
   log.c
   mass.c
   model.c
+  numbers.c
   propulsion.c
   resistance.c
   rigidbody.c

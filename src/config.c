@@ -176,6 +176,7 @@ typedef struct {
     long line[NLEAF]; /* where each leaf was read, for the checks after the walk */
     fc_Config *cfg;
     double *numberOut; /* where a number goes instead of its member (table rows) */
+    fc_NumberFormat num; /* numbers in the C notation whatever the locale */
 } LoadCtx;
 
 static const Leaf *findLeaf(const char *path, size_t *index)
@@ -275,10 +276,10 @@ static bool parseLeaf(LoadCtx *ctx, xmlNode *node, const Leaf *leaf)
                     line, leaf->path, (const char *)unit, leaf->unit);
         goto done;
     }
-    char *end = NULL;
+    size_t used = 0;
     errno = 0;
-    double v = strtod(value, &end);
-    if (value[0] == '\0' || *end != '\0' || errno == ERANGE || !isfinite(v)) {
+    double v = fc_ParseNumber(&ctx->num, value, len, &used);
+    if (value[0] == '\0' || used != len || errno == ERANGE || !isfinite(v)) {
         fc_SetError(ctx->err, ctx->errSize, "%s:%ld: element <%s>: '%s' is not a finite number", ctx->file, line,
                     leaf->path, value);
         goto done;
@@ -306,9 +307,9 @@ static bool parseTablePoint(LoadCtx *ctx, xmlNode *node, const Leaf *leaf)
     fc_HullForcesConfig *hf = &ctx->cfg->hullForces;
     xmlChar *fnText = xmlGetProp(node, (const xmlChar *)"fn");
     bool ok = false;
-    char *end = NULL;
-    double fn = fnText ? strtod((const char *)fnText, &end) : NAN;
-    if (!fnText || !end || *end != '\0' || !isfinite(fn) || fn <= 0.0) {
+    size_t used = 0, len = fnText ? strlen((const char *)fnText) : 0;
+    double fn = fnText ? fc_ParseNumber(&ctx->num, (const char *)fnText, len, &used) : NAN;
+    if (!fnText || used != len || len == 0 || !isfinite(fn) || fn <= 0.0) {
         fc_SetError(ctx->err, ctx->errSize, "%s:%ld: element <%s> needs a positive Froude number in fn=\"...\"",
                     ctx->file, line, leaf->path);
     } else if (hf->nResistance >= FC_MAX_TABLE) {
@@ -468,6 +469,7 @@ fc_Status fc_ConfigLoadMemory(const char *path, const char *text, size_t size, f
     ctx->err = err;
     ctx->errSize = errSize;
     ctx->cfg = cfg;
+    fc_NumberFormatCurrent(&ctx->num);
 
     /* Parse errors stay in the context (NOERROR, NOWARNING): the FMU must
      * not write to the importer's stderr. The file is read as UTF-8 whatever

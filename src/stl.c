@@ -835,6 +835,7 @@ typedef struct {
     const char *tok;
     size_t len;
     long tokLine;
+    fc_NumberFormat num; /* numbers in the C notation whatever the locale */
 } Lexer;
 
 static bool lexNext(Lexer *lx)
@@ -887,8 +888,8 @@ static void asciiError(const char *path, const Lexer *lx, const char *expected, 
     const char *keyword = NULL;
     for (size_t i = 0; lx->tok && !keyword && i < sizeof KEYWORDS / sizeof KEYWORDS[0]; i++)
         if (isKeyword(lx, KEYWORDS[i])) keyword = KEYWORDS[i];
-    char *end = NULL;
-    bool number = lx->tok && (strtod(lx->tok, &end), end == lx->tok + lx->len);
+    size_t used = 0;
+    bool number = lx->tok && (fc_ParseNumber(&lx->num, lx->tok, lx->len, &used), used == lx->len);
     if (keyword)
         fc_SetError(err, errSize, "%s:%ld: malformed ASCII STL: expected %s, found the keyword '%s'", path,
                     lx->tokLine, expected, keyword);
@@ -917,9 +918,9 @@ static bool expectNumber(const char *path, Lexer *lx, double *v, char *err, size
 {
     lexNext(lx);
     if (lx->tok) {
-        char *end = NULL;
-        *v = strtod(lx->tok, &end); /* stops at the white space after the token */
-        if (end == lx->tok + lx->len) return true;
+        size_t used = 0;
+        *v = fc_ParseNumber(&lx->num, lx->tok, lx->len, &used); /* stops at the white space after the token */
+        if (used == lx->len) return true;
     }
     asciiError(path, lx, "a number", err, errSize);
     return false;
@@ -927,7 +928,8 @@ static bool expectNumber(const char *path, Lexer *lx, double *v, char *err, size
 
 static fc_Status readAscii(const char *path, const char *buf, size_t size, Soup *soup, char *err, size_t errSize)
 {
-    Lexer lx = {buf, buf + size, 1, NULL, 0, 1};
+    Lexer lx = {buf, buf + size, 1, NULL, 0, 1, {".", 1}};
+    fc_NumberFormatCurrent(&lx.num);
     lexNext(&lx);
     if (!isKeyword(&lx, "solid")) {
         asciiError(path, &lx, "'solid' (or a binary STL of 84 + 50 n bytes)", err, errSize);

@@ -58,6 +58,7 @@ PACKAGES=(
   wine64            # runs them in the tests
   util-linux        # unshare, mount: the clean-room test
   chromium-headless-shell  # draws the report page in its test (tests/python/test_report.py)
+  locales           # de_DE's definition: the FMU under a decimal-comma locale (tests/python/test_locale.py)
 )
 
 as_root() {
