@@ -82,8 +82,9 @@ def test_out_csv_is_one_row_per_point(acceptance):
                 assert r[k] == ("true" if v else "false")
             elif isinstance(v, float):
                 assert float(r[k]) == v, k
-            elif k != "tack":
+            else:  # tack and reason too: the CSV has every key of --json
                 assert r[k] == str(v), k
+    assert list(rows[0]) == list(points[0]), "the CSV's columns are the keys of --json, in order"
 
 
 # The mirrored run is the same physics, not the same arithmetic: the

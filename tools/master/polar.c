@@ -299,15 +299,15 @@ static void fcm_polar_values(const fcm_polar_point *p, double *v)
     memcpy(v, vals, sizeof vals);
 }
 
-static int fcm_polar_csv(const char *path, const fcm_polar_point *pts, size_t n, char *err,
-                         size_t errlen)
+static int fcm_polar_csv(const char *path, const fcm_polar_point *pts, size_t n, int port,
+                         char *err, size_t errlen)
 {
     /* under a temporary name, renamed when complete (outfile.h) */
     fcm_outfile o;
     if (fcm_outfile_open(&o, path, err, errlen) != 0) return -1;
     FILE *f = o.f;
     for (size_t k = 0; k < FCM_POLAR_NKEYS; k++) fprintf(f, "%s,", fcm_polar_keys[k].key);
-    fputs("reason\n", f);
+    fputs("tack,reason\n", f); /* the keys of --json, in its order */
     for (size_t i = 0; i < n; i++) {
         double v[FCM_POLAR_NKEYS];
         fcm_polar_values(&pts[i], v);
@@ -319,6 +319,7 @@ static int fcm_polar_csv(const char *path, const fcm_polar_point *pts, size_t n,
             else
                 fprintf(f, "%.17g,", v[k]);
         }
+        fputs(port ? "port," : "starboard,", f);
         /* the reason quoted, its quotes doubled (RFC 4180) */
         fputc('"', f);
         for (const char *c = pts[i].reason; *c != '\0'; c++) {
@@ -406,7 +407,7 @@ int fcm_polar_run(fcm_context *ctx, fcm_report *rep, char *err, size_t errlen)
         }
     ctx->sim_time = sim;
     ctx->cpu_time = cpu;
-    if (o->out != NULL && fcm_polar_csv(o->out, pts, n, err, errlen) != 0) goto fail;
+    if (o->out != NULL && fcm_polar_csv(o->out, pts, n, port, err, errlen) != 0) goto fail;
     free(pts);
     return 0;
 fail:
