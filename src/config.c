@@ -208,6 +208,16 @@ static bool hasElementChildren(xmlNode *node)
 static bool parseLeaf(LoadCtx *ctx, xmlNode *node, const Leaf *leaf)
 {
     long line = xmlGetLineNo(node);
+    /* unit="..." and, on a table row, fn="...": any other attribute is a
+     * mistake (scale="1000", a misspelt fn) that would otherwise go unread */
+    for (xmlAttr *a = node->properties; a; a = a->next) {
+        const char *name = (const char *)a->name;
+        if (a->ns == NULL && (strcmp(name, "unit") == 0 || (ctx->numberOut && strcmp(name, "fn") == 0))) continue;
+        fc_SetError(ctx->err, ctx->errSize, "%s:%ld: element <%s>: unknown attribute '%s%s%s' (only unit=\"...\"%s)",
+                    ctx->file, line, leaf->path, a->ns && a->ns->prefix ? (const char *)a->ns->prefix : "",
+                    a->ns && a->ns->prefix ? ":" : "", name, ctx->numberOut ? " and fn=\"...\"" : "");
+        return false;
+    }
     xmlChar *text = xmlNodeGetContent(node);
     xmlChar *unit = xmlGetProp(node, (const xmlChar *)"unit");
     bool ok = false;

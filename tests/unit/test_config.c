@@ -119,6 +119,12 @@ int main(void)
         const char *missingRudder[] = {"<rudder/chord> is missing", line};
         expectError(&c, base, "<chord unit=\"m\">0.22</chord>", "", missingRudder, 2, false);
     }
+    /* an attribute the reader does not know is refused, not ignored */
+    const char *attribute[] = {"<rudder/chord>", "unknown attribute 'scale'"};
+    expectError(&c, base, "<chord unit=\"m\">0.22</chord>", "<chord unit=\"m\" scale=\"1000\">0.22</chord>", attribute,
+                2, true);
+    const char *rowAttribute[] = {"<hullForces/resistance/point>", "unknown attribute 'fm'"};
+    expectError(&c, base, "<point fn=", "<point fm=\"0.1\" fn=", rowAttribute, 2, true);
     /* a fractional count of strips: the element, its line and the value */
     const char *strips[] = {"<rudder/strips>", "8.5 is not a whole number"};
     expectError(&c, base, "<strips unit=\"1\">8</strips>", "<strips unit=\"1\">8.5</strips>", strips, 2, true);
