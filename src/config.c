@@ -173,8 +173,10 @@ typedef struct {
     char *err;
     size_t errSize;
     bool seen[NLEAF];
+    long line[NLEAF]; /* where each leaf was read, for the checks after the walk */
     fc_Config *cfg;
     double *numberOut; /* where a number goes instead of its member (table rows) */
+    fc_NumberFormat num; /* numbers in the C notation whatever the locale */
 } LoadCtx;
 
 static const Leaf *findLeaf(const char *path, size_t *index)
@@ -206,6 +208,16 @@ static bool hasElementChildren(xmlNode *node)
 static bool parseLeaf(LoadCtx *ctx, xmlNode *node, const Leaf *leaf)
 {
     long line = xmlGetLineNo(node);
+    /* unit="..." and, on a table row, fn="...": any other attribute is a
+     * mistake (scale="1000", a misspelt fn) that would otherwise go unread */
+    for (xmlAttr *a = node->properties; a; a = a->next) {
+        const char *name = (const char *)a->name;
+        if (a->ns == NULL && (strcmp(name, "unit") == 0 || (ctx->numberOut && strcmp(name, "fn") == 0))) continue;
+        fc_SetError(ctx->err, ctx->errSize, "%s:%ld: element <%s>: unknown attribute '%s%s%s' (only unit=\"...\"%s)",
+                    ctx->file, line, leaf->path, a->ns && a->ns->prefix ? (const char *)a->ns->prefix : "",
+                    a->ns && a->ns->prefix ? ":" : "", name, ctx->numberOut ? " and fn=\"...\"" : "");
+        return false;
+    }
     xmlChar *text = xmlNodeGetContent(node);
     xmlChar *unit = xmlGetProp(node, (const xmlChar *)"unit");
     bool ok = false;
@@ -274,18 +286,19 @@ static bool parseLeaf(LoadCtx *ctx, xmlNode *node, const Leaf *leaf)
                     line, leaf->path, (const char *)unit, leaf->unit);
         goto done;
     }
-    char *end = NULL;
+    size_t used = 0;
     errno = 0;
-    double v = strtod(value, &end);
-    if (value[0] == '\0' || *end != '\0' || errno == ERANGE || !isfinite(v)) {
+    double v = fc_ParseNumber(&ctx->num, value, len, &used);
+    if (value[0] == '\0' || used != len || errno == ERANGE || !isfinite(v)) {
         fc_SetError(ctx->err, ctx->errSize, "%s:%ld: element <%s>: '%s' is not a finite number", ctx->file, line,
                     leaf->path, value);
         goto done;
     }
     v *= factor;
     if (v < leaf->min || v > leaf->max) {
-        fc_SetError(ctx->err, ctx->errSize, "%s:%ld: element <%s>: %g %s is outside [%g, %g] %s", ctx->file, line,
-                    leaf->path, v, leaf->unit, leaf->min, leaf->max, leaf->unit);
+        const char *u = strcmp(leaf->unit, "1") == 0 ? "" : leaf->unit; /* a count or a ratio: no unit */
+        fc_SetError(ctx->err, ctx->errSize, "%s:%ld: element <%s>: %g%s%s is outside [%g, %g]%s%s", ctx->file, line,
+                    leaf->path, v, u[0] ? " " : "", u, leaf->min, leaf->max, u[0] ? " " : "", u);
         goto done;
     }
     *(ctx->numberOut ? ctx->numberOut : (double *)((char *)ctx->cfg + leaf->offset)) = v;
@@ -304,9 +317,9 @@ static bool parseTablePoint(LoadCtx *ctx, xmlNode *node, const Leaf *leaf)
     fc_HullForcesConfig *hf = &ctx->cfg->hullForces;
     xmlChar *fnText = xmlGetProp(node, (const xmlChar *)"fn");
     bool ok = false;
-    char *end = NULL;
-    double fn = fnText ? strtod((const char *)fnText, &end) : NAN;
-    if (!fnText || !end || *end != '\0' || !isfinite(fn) || fn <= 0.0) {
+    size_t used = 0, len = fnText ? strlen((const char *)fnText) : 0;
+    double fn = fnText ? fc_ParseNumber(&ctx->num, (const char *)fnText, len, &used) : NAN;
+    if (!fnText || used != len || len == 0 || !isfinite(fn) || fn <= 0.0) {
         fc_SetError(ctx->err, ctx->errSize, "%s:%ld: element <%s> needs a positive Froude number in fn=\"...\"",
                     ctx->file, line, leaf->path);
     } else if (hf->nResistance >= FC_MAX_TABLE) {
@@ -330,6 +343,28 @@ static bool parseTablePoint(LoadCtx *ctx, xmlNode *node, const Leaf *leaf)
     }
     xmlFree(fnText);
     return ok;
+}
+
+/* The line of the deepest element of `path` (a/b/c) present below root:
+ * where a missing element belongs (its group's line, else the root's). */
+static long presentLine(xmlNode *root, const char *path)
+{
+    xmlNode *at = root;
+    const char *p = path;
+    for (;;) {
+        const char *slash = strchr(p, '/');
+        if (!slash) break; /* the last component is the missing element itself */
+        size_t n = (size_t)(slash - p);
+        xmlNode *child = NULL;
+        for (xmlNode *c = at->children; c && !child; c = c->next)
+            if (c->type == XML_ELEMENT_NODE && strlen((const char *)c->name) == n &&
+                strncmp((const char *)c->name, p, n) == 0)
+                child = c;
+        if (!child) break;
+        at = child;
+        p = slash + 1;
+    }
+    return (long)xmlGetLineNo(at);
 }
 
 static bool walk(LoadCtx *ctx, xmlNode *parent, const char *prefix)
@@ -372,6 +407,7 @@ static bool walk(LoadCtx *ctx, xmlNode *parent, const char *prefix)
                 return false;
             }
             ctx->seen[index] = true;
+            ctx->line[index] = (long)xmlGetLineNo(node);
             if (!parseLeaf(ctx, node, leaf)) return false;
         } else if (!leaf && isGroup(path)) {
             if (!walk(ctx, node, path)) return false;
@@ -443,6 +479,7 @@ fc_Status fc_ConfigLoadMemory(const char *path, const char *text, size_t size, f
     ctx->err = err;
     ctx->errSize = errSize;
     ctx->cfg = cfg;
+    fc_NumberFormatCurrent(&ctx->num);
 
     /* Parse errors stay in the context (NOERROR, NOWARNING): the FMU must
      * not write to the importer's stderr. The file is read as UTF-8 whatever
@@ -521,7 +558,7 @@ fc_Status fc_ConfigLoadMemory(const char *path, const char *text, size_t size, f
     if (!walk(ctx, root, "")) goto done;
     for (size_t i = 0; i < NLEAF; i++)
         if (!ctx->seen[i]) {
-            fc_SetError(err, errSize, "%s:%ld: element <%s> is missing", path, (long)xmlGetLineNo(root),
+            fc_SetError(err, errSize, "%s:%ld: element <%s> is missing", path, presentLine(root, SCHEMA[i].path),
                         SCHEMA[i].path);
             goto done;
         }
@@ -539,9 +576,18 @@ fc_Status fc_ConfigLoadMemory(const char *path, const char *text, size_t size, f
         }
         cfg->rudder.strips = (int)cfg->rudder.stripsValue;
         cfg->foil.strips = (int)cfg->foil.stripsValue;
-        if ((double)cfg->rudder.strips != cfg->rudder.stripsValue ||
-            (double)cfg->foil.strips != cfg->foil.stripsValue) {
-            fc_SetError(err, errSize, "%s: <rudder/strips> and <foils/strips> must be whole numbers", path);
+        const struct {
+            const char *leaf;
+            int strips;
+            double value;
+        } counts[2] = {{"rudder/strips", cfg->rudder.strips, cfg->rudder.stripsValue},
+                       {"foils/strips", cfg->foil.strips, cfg->foil.stripsValue}};
+        for (int k = 0; k < 2; k++) {
+            if ((double)counts[k].strips == counts[k].value) continue;
+            size_t index = 0;
+            findLeaf(counts[k].leaf, &index);
+            fc_SetError(err, errSize, "%s:%ld: element <%s>: %g is not a whole number of strips", path,
+                        ctx->line[index], counts[k].leaf, counts[k].value);
             goto done;
         }
     }
@@ -570,9 +616,11 @@ fc_Status fc_ConfigValidate(const fc_Config *cfg, char *err, size_t errSize)
         fc_SetError(err, errSize, "%s: the composite inertia about G is not positive definite", file);
         return FC_ERROR;
     }
+    static const char *const actuatorName[FC_ACT_COUNT] = {"rudder", "rake", "tfoil", "wing"};
     for (int i = 0; i < FC_ACT_COUNT; i++)
         if (!(cfg->actuator[i].min < cfg->actuator[i].max)) {
-            fc_SetError(err, errSize, "%s: actuator %d: min must be below max", file, i);
+            fc_SetError(err, errSize,
+                        "%s: <actuators/%s/min> (%g rad) must be below <actuators/%s/max> (%g rad)", file, actuatorName[i], cfg->actuator[i].min, actuatorName[i], cfg->actuator[i].max);
             return FC_ERROR;
         }
     return FC_OK;
