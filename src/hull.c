@@ -22,19 +22,11 @@ static const double SPLIT_WEIGHT[3] = {0.05, 0.05, 1.0};
 
 /* ------------------------------------------------------------ hierarchy */
 
-typedef struct {
-    double key;
-    int tri;
-} SortItem;
+typedef fc_SortItem SortItem;
 
 static bool itemLess(const SortItem *a, const SortItem *b)
 {
     return a->key < b->key || (a->key == b->key && a->tri < b->tri); /* a total order: deterministic */
-}
-
-static int byKey(const void *a, const void *b)
-{
-    return itemLess(a, b) ? -1 : itemLess(b, a) ? 1 : 0;
 }
 
 static void swapItems(SortItem *a, SortItem *b)
@@ -44,23 +36,36 @@ static void swapItems(SortItem *a, SortItem *b)
     *b = t;
 }
 
-/* Reorders a[0 .. n) so that a[0 .. k) hold its k least items (in some
- * order): quickselect with the median of three, O(n) on average; after
- * 2 log2 n + 8 rounds (an input built to defeat the pivots) a sort
- * finishes the job, so the worst case stays O(n log n). */
-static void selectLeast(SortItem *a, int n, int k)
+/* The median of medians of a[lo .. hi] moved to a[at]: the median of each
+ * group of five, these medians to the front, then the median of those
+ * (selected with the same worst case). At least 3/10 of the items are on
+ * either side of it, so that a partition about it leaves at most 7/10. */
+static void medianOfMedians(SortItem *a, int lo, int hi, int at, long *work)
 {
-    int lo = 0, hi = n - 1, rounds = 8;
-    for (int m = n; m > 1; m >>= 1) rounds += 2;
+    int g = 0;
+    for (int s = lo; s <= hi; s += 5) {
+        const int e = s + 4 <= hi ? s + 4 : hi;
+        for (int i = s + 1; i <= e; i++) /* insertion sort of the group */
+            for (int j = i; j > s && itemLess(&a[j], &a[j - 1]); j--) swapItems(&a[j], &a[j - 1]);
+        swapItems(&a[lo + g++], &a[s + (e - s) / 2]);
+    }
+    fc_HullSelect(a + lo, g, g / 2, true, work);
+    swapItems(&a[lo + g / 2], &a[at]);
+}
+
+void fc_HullSelect(SortItem *a, int n, int k, bool medians, long *work)
+{
+    int lo = 0, hi = n - 1, checked = n, rounds = 0;
     while (hi > lo) {
-        if (--rounds < 0) {
-            qsort(a + lo, (size_t)(hi - lo + 1), sizeof *a, byKey);
-            return;
+        if (work) *work += hi - lo + 1;
+        const int mid = lo + (hi - lo) / 2;
+        if (!medians) { /* the median of three */
+            if (itemLess(&a[mid], &a[lo])) swapItems(&a[mid], &a[lo]);
+            if (itemLess(&a[hi], &a[lo])) swapItems(&a[hi], &a[lo]);
+            if (itemLess(&a[hi], &a[mid])) swapItems(&a[hi], &a[mid]);
+        } else {
+            medianOfMedians(a, lo, hi, mid, work);
         }
-        int mid = lo + (hi - lo) / 2;
-        if (itemLess(&a[mid], &a[lo])) swapItems(&a[mid], &a[lo]);
-        if (itemLess(&a[hi], &a[lo])) swapItems(&a[hi], &a[lo]);
-        if (itemLess(&a[hi], &a[mid])) swapItems(&a[hi], &a[mid]);
         const SortItem pivot = a[mid];
         int i = lo, j = hi;
         while (i <= j) {
@@ -75,6 +80,14 @@ static void selectLeast(SortItem *a, int n, int k)
             lo = i;
         else
             return;
+        /* every two rounds of median of three must leave at most 3/4 of the
+         * range (so that they add up to at most 8 n); if not, medians of
+         * medians from then on (at most 10 n more) */
+        if (!medians && ++rounds % 2 == 0) {
+            const int size = hi - lo + 1;
+            medians = 4L * size > 3L * checked;
+            checked = size;
+        }
     }
 }
 
@@ -179,7 +192,7 @@ static void buildNode(fc_Hull *h, SortItem *items, double (*centroid)[3], int se
     }
     for (int j = first; j < first + count; j++) items[j].key = centroid[items[j].tri][axis];
     const int half = (count + 4) / 8 * 4;
-    selectLeast(items + first, count, half);
+    fc_HullSelect(items + first, count, half, false, NULL);
     const int left = h->nnode;
     h->nnode += 2;
     nd->child = left;

@@ -68,6 +68,21 @@ typedef struct {
     double *U[3];       /* [m^3] */
 } fc_VertexArrays;
 
+/* The selection behind the hierarchy's median splits: reorders a[0 .. n)
+ * so that a[k] (k < n) is the item of rank k in the order of (key, tri)
+ * and a[0 .. k) the items before it, in some order. Median-of-three
+ * quickselect while every two rounds leave at most 3/4 of the range, then
+ * (or from the start, with medians true) medians of medians: O(n) in the
+ * worst case (src/hull.c; exposed for the tests). work (or NULL) gets the
+ * sizes of the ranges partitioned added, the measure of the cost that the
+ * tests bound. */
+typedef struct {
+    double key;
+    int tri;
+} fc_SortItem;
+
+void fc_HullSelect(fc_SortItem *a, int n, int k, bool medians, long *work);
+
 /* Which kernels evaluate the hull: chosen once per hull from the processor
  * (fc_HydroKernelFor), the same results bit for bit either way. */
 typedef enum { FC_KERNEL_BASELINE, FC_KERNEL_AVX2 } fc_HydroKernel;

@@ -1,13 +1,16 @@
 /* Unit tests of the STL reader and mesh checks (src/stl.c, mesh.h): exact
  * volumes of a unit cube read from arrays, ASCII and binary; the committed
  * hull; every load failure with its message; a 100k-facet sphere (timed,
- * not asserted). The bad files are written here, in the working directory. */
+ * not asserted); the hierarchy's selection (fc_HullSelect, hull.h) against
+ * a sort, with and without its medians of medians. The bad files are
+ * written here, in the working directory. */
 #include <stdint.h>
 #include <stdio.h>
 #include <string.h>
 #include <time.h>
 
 #include "check.h"
+#include "hull.h"
 #include "mesh.h"
 
 #define PI 3.14159265358979323846
@@ -453,9 +456,86 @@ static void testLarge(fc_TestCounts *c)
     free(t);
 }
 
+static int bySortKey(const void *pa, const void *pb)
+{
+    const fc_SortItem *a = pa, *b = pb;
+    if (a->key != b->key) return a->key < b->key ? -1 : 1;
+    return (a->tri > b->tri) - (a->tri < b->tri);
+}
+
+/* fc_HullSelect on inputs of every shape a quickselect meets (random, sorted,
+ * reversed, one key throughout, organ pipe, few keys), with medians of
+ * medians from the start and with median of three first: a[k] must be the
+ * item a sort puts at k, the items before it less, the items after it
+ * greater, and the items the same. */
+static void testSelect(fc_TestCounts *c)
+{
+    enum { NMAX = 3001 };
+    static fc_SortItem a[NMAX], sorted[NMAX], kept[NMAX];
+    static const int sizes[] = {1, 2, 3, 4, 5, 6, 7, 11, 24, 25, 26, 97, 640, 3001};
+    static const bool mediansTried[] = {true, false};
+    unsigned long long rng = 0x9e3779b97f4a7c15ull;
+    int bad = 0, runs = 0;
+    for (size_t si = 0; si < sizeof sizes / sizeof sizes[0]; si++) {
+        const int n = sizes[si];
+        for (int shape = 0; shape < 6; shape++) {
+            for (int i = 0; i < n; i++) {
+                rng = rng * 6364136223846793005ull + 1442695040888963407ull;
+                const double r = (double)(rng >> 11) / 9007199254740992.0;
+                const double keys[6] = {r, i, n - i, 1.0, i < n / 2 ? i : n - i, (double)((rng >> 20) % 3)};
+                kept[i].key = keys[shape];
+                kept[i].tri = (int)((i * 7919) % n); /* distinct, not in order */
+            }
+            memcpy(sorted, kept, (size_t)n * sizeof *sorted);
+            qsort(sorted, (size_t)n, sizeof *sorted, bySortKey);
+            const int ks[4] = {0, n / 2, n - 1, (int)((rng >> 33) % (unsigned)n)};
+            for (size_t ri = 0; ri < sizeof mediansTried / sizeof mediansTried[0]; ri++)
+                for (int ki = 0; ki < 4; ki++) {
+                    const int k = ks[ki];
+                    memcpy(a, kept, (size_t)n * sizeof *a);
+                    fc_HullSelect(a, n, k, mediansTried[ri], NULL);
+                    bool ok = a[k].key == sorted[k].key && a[k].tri == sorted[k].tri;
+                    for (int i = 0; i < n && ok; i++)
+                        ok = i < k ? bySortKey(&a[i], &a[k]) < 0 : i > k ? bySortKey(&a[i], &a[k]) > 0 : true;
+                    qsort(a, (size_t)n, sizeof *a, bySortKey);
+                    ok = ok && memcmp(a, sorted, (size_t)n * sizeof *a) == 0;
+                    if (!ok && bad++ < 5)
+                        fprintf(stderr, "select: n %d shape %d medians %d k %d wrong\n", n, shape, (int)mediansTried[ri], k);
+                    runs++;
+                }
+        }
+    }
+    CHECK_TRUE(c, bad == 0 && runs > 0, "fc_HullSelect agrees with a sort in %d runs (%d wrong)", runs, bad);
+
+    /* the work stays linear where a fixed pivot rule is quadratic (a pivot
+     * at the range's first item partitions n^2 / 4 on sorted keys): on
+     * sorted, reversed, organ-pipe and random keys of 30000 items the
+     * ranges partitioned add up to at most 10 n with medians of medians
+     * (T(n) = n + T(n / 5) + T(7 n / 10)), and to at most 18 n with median
+     * of three first (8 n while every two rounds leave 3/4 of the range,
+     * then 10 n); organ pipes defeat the median of three */
+    enum { NW = 30000 };
+    static fc_SortItem w[NW];
+    for (int shape = 0; shape < 4; shape++)
+        for (int r = 0; r < 2; r++) {
+            for (int i = 0; i < NW; i++) {
+                rng = rng * 6364136223846793005ull + 1442695040888963407ull;
+                const double keys[4] = {i, NW - i, i < NW / 2 ? i : NW - i, (double)(rng >> 11)};
+                w[i].key = keys[shape];
+                w[i].tri = i;
+            }
+            long work = 0;
+            fc_HullSelect(w, NW, NW / 2, r == 0, &work);
+            CHECK_TRUE(c, work >= NW && work <= (r == 0 ? 10L : 18L) * NW,
+                       "fc_HullSelect's work on 30000 keys of shape %d, medians %d: %ld (at most %d n)", shape, r == 0,
+                       work, r == 0 ? 10 : 18);
+        }
+}
+
 int main(void)
 {
     fc_TestCounts c = {0};
+    testSelect(&c);
     testCube(&c);
     testShells(&c);
     testDegenerate(&c);
