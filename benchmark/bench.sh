@@ -3,8 +3,9 @@
 # so every figure is CPU time, the least of several repetitions where it is
 # short):
 #  1. through the C master, each solver on a calm straight run, the waves
-#     scenario, a bare-hull turning circle at Fn 0.3, a 20/20 zigzag and
-#     L-foils flying: right-hand-side evaluations, CPU time, real time factor
+#     scenario, a bare-hull turning circle at Fn 0.3, a 20/20 zigzag,
+#     L-foils flying and the waves scenario in a 30-component JONSWAP sea:
+#     right-hand-side evaluations, CPU time, real time factor
 #     (simulated s per CPU s); then fmi2Instantiate of a first and, beside
 #     it, a second instance of the same configuration: CPU time and heap;
 #  2. the cost of one evaluation of the hull pressure integration, calm and

@@ -13,11 +13,12 @@
  * microseconds per evaluation, nanoseconds per facet, the growth of the
  * cost per 4x facets from the previous mesh ((c2 / c1)^(ln 4 / ln(n2 / n1))),
  * the facets the surface cuts (mean over the poses), and the ratio of the
- * cost to a lower bound measured in the same run: a streaming pass over
- * contiguous copies of what no exact integration can avoid at those poses,
- * the facets the surface cuts (their three depths and whole-facet pressure
- * sums) and, in waves, the elevation and pressure of the wave at every wet
- * vertex (the wave kernel of the hull integration, in one batch). Then,
+ * cost to a lower bound measured in the same run: what no exact
+ * integration can avoid at those poses, the facets the surface cuts (their
+ * three depths and whole-facet pressure sums) and, in waves, the elevation
+ * and pressure of the wave at every wet vertex, at the rates of a streaming
+ * pass over every facet of the hull's arrays (fc_HydroStream) and of the
+ * wave kernel over every vertex in one batch (fc_WavesBatch). Then,
  * where the processor has AVX2, the same costs with the x86-64 baseline
  * build of the kernels beside those of the AVX2 build. */
 #include <stdio.h>

@@ -3,8 +3,10 @@
  * A hull (the checked mesh, its hierarchy and its static equilibrium) is
  * read-only once built (hull.h), and every instance of a configuration
  * builds the same one: so instances in one process share it instead of
- * building it again (12-15 ms and 1.3 MB per instance at 4k facets,
- * 200 ms and 21 MB at 64k).
+ * building it again (docs/benchmark.md: a first instance of the default
+ * 4k-facet hull takes about 5 ms and 1.9 MB, a second well under a
+ * millisecond and a few tens of kB; the hull of 64k facets takes about
+ * 150 ms to build).
  *
  * This is the project's one piece of process-wide mutable state, and the
  * only one allowed: FMI 2.0 gives an FMU nothing that outlives an instance

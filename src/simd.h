@@ -9,8 +9,9 @@
  * functions take these types, never an exported one (-Wno-psabi).
  *
  * sin, cos and exp are computed here rather than by the C library, four at
- * a time: Cody-Waite reduction and the Taylor series, accurate to about an
- * ulp; the same on every platform, where the C library's differ (and
+ * a time: Cody-Waite reduction and the Taylor series, within about two
+ * ulps (docs/performance.md; sin and cos below FC_TRIG_MAX, the C
+ * library's above); the same on every platform, where the C library's differ (and
  * glibc's pick FMA code by processor). Their speed is bound by the chains
  * of dependent operations, so the series are summed by Estrin's scheme and
  * the callers interleave independent vectors. */
