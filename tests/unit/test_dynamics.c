@@ -98,7 +98,11 @@ static void checkPeriod(fc_TestCounts *c, const fc_Config *cfg, fc_ModelDef d, i
     record(m, k, 0.01, t_, x_);
     double T = period(t_, x_, NSAMPLE);
     printf("%-28s period %.6f s, analytic %.6f s, error %.2e\n", what, T, expected, fabs(T / expected - 1.0));
-    CHECK_NEAR(c, T / expected, 1.0, 0.01, what);
+    /* RK4 at 2 ms and the interpolated crossings of 20 s at 10 ms give the
+     * period to about 1e-7; what the checks tell apart is smaller than 1 %:
+     * the roll-yaw coupling Ixz^2 / Iz moves the roll period by 0.2 %, the
+     * heave-pitch coupling C35 the coupled mode's by 0.4 % */
+    CHECK_NEAR(c, T / expected, 1.0, 1e-5, what);
     fc_ModelDestroy(m);
 }
 
