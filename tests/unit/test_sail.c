@@ -59,6 +59,48 @@ int main(void)
     CHECK_NEAR(&c, w2.f[1] / w1.f[1], r, 1e-9 * r, "force ~ V_aw^2");
     CHECK_TRUE(&c, w1.f[1] > 0.0 && w1.f[3] < 0.0, "wind from starboard: force to port, heeling moment to port");
 
+    /* the wrench by hand (docs/model.md#wind-and-wing-sail, the wing of
+     * resources/yacht.xml: A 85 m2, span 21.5 m, section slope 6.2832 /rad,
+     * C_D0 0.03, e 0.9, stall 24 deg): at rest, the centre of effort 10 m up
+     * (TWS = U10 = 8 m/s), the wind from 60 deg on starboard, the air moving
+     * towards (-cos 60, sin 60); the wing at -50 deg, 10 deg from the wing's
+     * motion through the air at -60 deg. AR = 21.5^2 / 85 = 5.43824 (Prandtl),
+     * a = 6.2832 / (1 + 6.2832 / (pi AR)) = 4.59376 /rad, C_L = a 10 deg =
+     * 0.801763, C_D = 0.03 + C_L^2 / (pi 0.9 AR) = 0.0718063, q A = 1/2 1.225
+     * 8^2 85 = 3332 N: L = 2671.47 N normal to the wind, forward and to port
+     * (sin 60, cos 60), D = 239.259 N along the air's motion: F = (2193.94,
+     * 1542.94, 0) N; about G, with the CE at (1.5, 0, 8.1) m from it:
+     * K = -8.1 F_y = -12497.8, M = 8.1 F_x = 17770.9, N = 1.5 F_y = 2314.41 N.m */
+    {
+        const double ARs = 21.5 * 21.5 / 85.0, slope = 6.2832 / (1.0 + 6.2832 / (PI * ARs));
+        const double CL = slope * 10 * DEG, CD = 0.03 + CL * CL / (PI * 0.9 * ARs), qA = 0.5 * 1.225 * 64.0 * 85.0;
+        const double Lh = qA * CL, Dh = qA * CD, s60 = sqrt(3.0) / 2.0;
+        const double F[3] = {s60 * Lh - 0.5 * Dh, 0.5 * Lh + s60 * Dh, 0.0};
+        const double M[3] = {-8.1 * F[1], 8.1 * F[0], 1.5 * F[1]};
+        fc_ApparentWind ah = fc_ApparentWindAt(ce, &k, 8.0, -60 * DEG);
+        double alpha = 0.0;
+        fc_Wrench wh = fc_SailWrench(&cfg.sail, ce, -50 * DEG, &ah, 1.225, &alpha);
+        printf("wing at -50 deg, wind 8 m/s from -60 deg: F (%.2f, %.2f, %.2f) N (hand %.2f, %.2f, 0), M (%.1f, %.1f, "
+               "%.1f) N.m (hand %.1f, %.1f, %.1f)\n",
+               wh.f[0], wh.f[1], wh.f[2], F[0], F[1], wh.f[3], wh.f[4], wh.f[5], M[0], M[1], M[2]);
+        CHECK_NEAR(&c, alpha / DEG, 10.0, 1e-9, "wing at -50 deg in a wind from -60 deg: 10 deg of angle of attack");
+        CHECK_NEAR(&c, CL, 0.801763, 1e-6, "hand calculation: C_L 0.801763");
+        for (int i = 0; i < 3; i++) {
+            CHECK_NEAR(&c, wh.f[i], F[i], 1e-6 * qA, "sail force = q A (C_L, C_D) in the apparent-wind frame (hand)");
+            CHECK_NEAR(&c, wh.f[3 + i], M[i], 1e-5 * qA, "sail moment = r_CE x F about G (hand)");
+        }
+    }
+    /* the apparent wind of the boat's rotation: no wind, roll rate p and yaw
+     * rate r: -(omega x r_CE) = (0, 8.1 p - 1.5 r, 0) */
+    {
+        double nuRot[6] = {0, 0, 0, 0.1, 0, 0.2};
+        fc_Kinematics kr = {eta, nuRot, fc_RotationEB(0, 0, 0), 0};
+        fc_ApparentWind ar = fc_ApparentWindAt(ce, &kr, 0.0, 0.0);
+        CHECK_NEAR(&c, ar.v[0], 0.0, 1e-14, "rotation: no apparent wind along x");
+        CHECK_NEAR(&c, ar.v[1], 8.1 * 0.1 - 1.5 * 0.2, 1e-14, "rotation: apparent wind -(omega x r_CE)");
+        CHECK_NEAR(&c, ar.v[2], 0.0, 1e-14, "rotation: no apparent wind along z");
+    }
+
     /* wind from starboard heels the boat to port in the model */
     fc_Hull *hull = fc_HullCreate(&cfg, err, sizeof err);
     fc_ModelDef d = fc_DefaultModelDef();
