@@ -169,6 +169,37 @@ int main(void)
         fc_ModelDestroy(ap);
     }
 
+    /* the hull's lateral force and yaw moment by hand (H 20-21, docs/model.md#hull-forces,
+     * the derivatives of resources/yacht.xml): slenderness s = (0.22 / 13.45)
+     * / (0.15 / 3.00) = 0.327138, q0 = 1/4 rho L T s = 1/4 1025 0.22^2 / 0.05
+     * = 248.05 kg/m; G at (15505.5, 0, 4522.5) / 2370 m, so each demihull's
+     * reference point is 6.54 - 6.542405 = -0.002405 m along x and -0.11 -
+     * 1.908228 = -2.018228 m along z from G.
+     * Pure sway u = 5, v = 0.5 m/s, U = sqrt(25.25): per hull Y = q0 (Y_v U v
+     * + Y_vvv v^3 / (6 U)) = -371.863 N, N = q0 L (N_v U v + N_vvv v^3 /
+     * (6 U)) = -2258.036 N.m; both hulls: Y = -743.726248 N, N = 2 N_j +
+     * (-0.002405) Y = -4514.282708 N.m, K = 2.018228 Y = -1501.009025 N.m.
+     * Pure yaw u = 5 m/s, r = 0.1 rad/s (no resistance: S_w0 0): the hulls at
+     * y = -+3.841788 m see u = 5 +- 0.384179 and v = r (-0.002405); with
+     * Y_r, N_r: Y = -292.243116 N (2 q0 L Y_r u r = -292.591 of it), N =
+     * -638.855170 N.m (2 q0 L^2 N_r u r = -641.682 of it) */
+    {
+        double etaH[6] = {0, 0, 0, 0, 0, 0}, sway[6] = {5, 0.5, 0, 0, 0, 0}, yaw[6] = {5, 0, 0, 0, 0, 0.1};
+        fc_MassProperties mpH = fc_MassCompose(cfg.component, FC_COMPONENT_COUNT);
+        const double restH[2] = {10, 10}, dryRest[2] = {0, 0}, wetBoth[2] = {1, 1};
+        fc_Kinematics ks = {etaH, sway, fc_RotationEB(0, 0, 0), 0}, ky = {etaH, yaw, fc_RotationEB(0, 0, 0), 0};
+        fc_Wrench ws = fc_HullForces(&cfg, mpH.cg, restH, wetBoth, &ks);
+        fc_Wrench wy = fc_HullForces(&cfg, mpH.cg, dryRest, wetBoth, &ky);
+        printf("hull in sway 0.5 m/s at 5 m/s: Y %.6f N, K %.6f, N %.6f N.m (hand -743.726248, -1501.009025, "
+               "-4514.282708); yaw 0.1 rad/s: Y %.6f N, N %.6f N.m (hand -292.243116, -638.855170)\n",
+               ws.f[1], ws.f[3], ws.f[5], wy.f[1], wy.f[5]);
+        CHECK_NEAR(&c, ws.f[1], -743.726248, 1e-5, "hull side force in sway (Y_v, Y_vvv; hand)");
+        CHECK_NEAR(&c, ws.f[5], -4514.282708, 1e-5, "hull yaw moment in sway (N_v, N_vvv; hand)");
+        CHECK_NEAR(&c, ws.f[3], -1501.009025, 1e-5, "hull roll moment in sway: the side force below G (hand)");
+        CHECK_NEAR(&c, wy.f[1], -292.243116, 1e-5, "hull side force in yaw (Y_r; hand)");
+        CHECK_NEAR(&c, wy.f[5], -638.855170, 1e-5, "hull yaw moment in yaw (N_r; hand)");
+    }
+
     /* a flying hull stops contributing (H 22) */
     double eta[6] = {0, 0, 2, 0, 0, 0}, nu[6] = {5, 0.3, 0, 0, 0, 0.1};
     fc_Kinematics k = {eta, nu, fc_RotationEB(0, 0, 0), 0};
