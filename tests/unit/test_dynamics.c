@@ -193,6 +193,46 @@ int main(void)
         fc_ModelDestroy(mod);
     }
 
+    /* ---- the damped free decay against the analytic damped oscillator:
+     * B1 = 2 zeta sqrt(C M) (H 18) with yacht.xml's zeta 0.3 in heave and 0.4
+     * in pitch (no quadratic term; linear hydrostatics: S_w / S_w0 = 1), from
+     * x0 at rest: x(t) = x0 e^{-zeta wn t} (cos wd t + zeta / sqrt(1 - zeta^2)
+     * sin wd t), wn = sqrt(C / M), wd = wn sqrt(1 - zeta^2) ---- */
+    {
+        fc_Config dc = loadConfig();
+        dc.linear.heavePitch = 0.0;
+        const int dof[2] = {2, 4};
+        const double zeta[2] = {0.3, 0.4}, x0[2] = {0.05, 0.02};
+        const double wn[2] = {sqrt(dc.linear.heave / m), sqrt(dc.linear.pitch / Iy)};
+        for (int j = 0; j < 2; j++) {
+            CHECK_NEAR(&c, dc.damping.ratio[j ? 2 : 0], zeta[j], 0.0, "yacht.xml's damping ratio");
+            fc_Inputs in = fc_DefaultInputs();
+            d = quietDef(FC_SOLVER_RK4, 0.002);
+            if (j) d.initialPitch = x0[j];
+            else d.initialHeave = x0[j];
+            fc_Model *mod = fc_ModelCreate(&dc, NULL, &d, &in, 0.0, err, sizeof err);
+            CHECK_TRUE(&c, mod != NULL, "%s", err);
+            if (!mod) continue;
+            fc_ModelState st;
+            fc_ModelGetState(mod, &st);
+            const double rest = st.y[dof[j]] - x0[j], wd = wn[j] * sqrt(1 - zeta[j] * zeta[j]);
+            double worst = 0.0;
+            for (int i = 1; i <= 300; i++) {
+                const double t = 0.01 * i;
+                fc_ModelAdvance(mod, t);
+                fc_ModelGetState(mod, &st);
+                const double x = x0[j] * exp(-zeta[j] * wn[j] * t) *
+                                 (cos(wd * t) + zeta[j] / sqrt(1 - zeta[j] * zeta[j]) * sin(wd * t));
+                worst = fmax(worst, fabs(st.y[dof[j]] - rest - x) / x0[j]);
+            }
+            printf("damped %s decay (zeta %.1f) against the analytic oscillator over 3 s: %.2e of the start\n",
+                   j ? "pitch" : "heave", zeta[j], worst);
+            CHECK_NEAR(&c, worst, 0.0, 1e-6, j ? "damped pitch decay: the analytic damped oscillator"
+                                               : "damped heave decay: the analytic damped oscillator");
+            fc_ModelDestroy(mod);
+        }
+    }
+
     /* ---- convergence order against the exact heave oscillation
      * z(t) = zEq + z0 cos(w t) ---- */
     {
