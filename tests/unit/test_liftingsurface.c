@@ -51,9 +51,8 @@ int main(void)
     CHECK_NEAR(&c, fc_FreeSurfaceFactor(100.0, ch, 5.0, g), 1.0, 1e-5, "deep down the factor is 1");
     CHECK_NEAR(&c, fc_FreeSurfaceFactor(1e-6, ch, 1e6, g), 0.5, 1e-6, "at the surface, high Froude: 0.5");
     const double r[4] = {0.25, 0.5, 1.0, 2.0}, fInf[4] = {0.67, 0.83, 0.94, 0.985};
-    for (int i = 0; i < 3; i++)
+    for (int i = 0; i < 4; i++)
         CHECK_NEAR(&c, fc_FreeSurfaceFactor(r[i] * ch, ch, 1e4, g), fInf[i], 0.005, "the f_inf table");
-    (void)fInf[3];
     /* low Froude: f_0 = 1 + 1 / (16 r^2), capped at 2 */
     CHECK_NEAR(&c, fc_FreeSurfaceFactor(0.5 * ch, ch, 1e-9, g), 1.25, 1e-9, "f_0 at h/c = 0.5");
     CHECK_NEAR(&c, fc_FreeSurfaceFactor(0.1 * ch, ch, 1e-9, g), 2.0, 1e-12, "f_0 capped at 2");
@@ -65,6 +64,18 @@ int main(void)
         prev = f;
     }
     CHECK_TRUE(&c, worst < 2e-3, "continuous blend in Fn_h (largest step %g over dU 0.01)", worst);
+    /* the blend by hand at h/c = 0.3 (16 r^2 = 1.44): f_inf = 2.44 / 3.44 =
+     * 0.709302, f_0 = 1 + 1 / 1.44 = 1.694444; x = Fn_h sqrt(0.3) / 10, s =
+     * x^2 (3 - 2x): x 0.25 -> s 0.15625, f 1.540516; x 0.5 -> f = (f_0 + f_inf)
+     * / 2 = 1.201873; x 1 -> f_inf, reached at Fn_h = 10 / sqrt(0.3) = 18.2574 */
+    {
+        const double hb = 0.3 * ch, xs[3] = {0.25, 0.5, 1.0}, want[3] = {1.540516, 1.201873, 0.709302};
+        for (int i = 0; i < 3; i++) {
+            const double U = xs[i] * 10.0 / sqrt(0.3) * sqrt(g * hb);
+            CHECK_NEAR(&c, fc_FreeSurfaceFactor(hb, ch, U, g), want[i], 1e-6,
+                       "the blend f_0 + (f_inf - f_0) s(x) at x = Fn_h sqrt(h/c) / 10 (hand, h/c 0.3)");
+        }
+    }
 
     /* one rudder blade: span and turning axis down, chord forward, at G's
      * G 10 m under a calm surface, the root 5 m below G; the boat sails at u = 5 m/s with
