@@ -305,8 +305,17 @@ int main(void)
         d.initialSpeed = 3.0;
         d.initialRoll = 0.03;
         fc_Model *mod = fc_ModelCreate(&dampedCfg, NULL, &d, &in, 0.0, err, sizeof err);
-        fc_ModelAdvance(mod, 15.0);
         fc_Outputs out;
+        /* u_dot = (u_target - u) / tau exactly: u(t) = 5 - 2 e^{-t / 1 s} */
+        const double tq[2] = {0.5, 2.0};
+        for (int i = 0; i < 2; i++) {
+            fc_ModelAdvance(mod, tq[i]);
+            fc_ModelOutputs(mod, &out);
+            printf("prescribed speed from 3 m/s: u(%.1f s) = %.9f m/s, 5 - 2 e^-t = %.9f\n", tq[i], out.nu[0],
+                   5.0 - 2.0 * exp(-tq[i]));
+            CHECK_NEAR(&c, out.nu[0], 5.0 - 2.0 * exp(-tq[i]), 1e-6, "u(t) = u_target - (u_target - u0) e^{-t / tau}");
+        }
+        fc_ModelAdvance(mod, 15.0);
         fc_ModelOutputs(mod, &out);
         CHECK_NEAR(&c, out.nu[0], 5.0, 1e-4, "u reaches the set point (time constant 1 s)");
         fc_ModelDestroy(mod);
