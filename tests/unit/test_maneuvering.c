@@ -141,6 +141,36 @@ int main(void)
     CHECK_NEAR(&c, port.nu[5], -stbd.nu[5], 0.01 * fabs(port.nu[5]), "mirror: yaw rate");
     CHECK_NEAR(&c, port.speed, stbd.speed, 0.01 * port.speed, "mirror: speed");
 
+    /* the control laws (H 30-32) by hand with the gains of yacht.xml: heading
+     * K 4, T_D 0.005 s at psi 0.1, psi_c 0.15, r 0.2 rad/s: delta = -4 (-0.05)
+     * - 4 0.005 0.2 = 0.196 rad; ride height K 2 rad/m, T_D 2.5e-4 s at z 1.0,
+     * z_c 1.1 m, pitched 0.05 rad bow down at u 10, w 0.4 m/s: the earth-frame
+     * z_dot = -sin(0.05) 10 + cos(0.05) 0.4 = -0.1002918 m/s, rake = 0.2 -
+     * 5e-4 (-0.1002918) = 0.2000501458 rad; T-foil K 4, T_D 2.5e-3 s at theta
+     * 0.05, theta_c 0.04, q 0.1 rad/s: -0.04 - 0.001 = -0.041 rad; psi_c 2:
+     * delta 7.596 rad, saturated at 35 deg. The actuator near its command: da/dt -> (c - a) / T with
+     * T = 0.05 s (1e-4 rad off: 2e-3 rad/s); far from it the rate, 30 deg/s */
+    {
+        fc_ControllerSwitches sw = {true, true, true};
+        fc_Inputs ci = fc_DefaultInputs();
+        ci.headingTarget = 0.15;
+        ci.trimTarget = 0.04;
+        const double etaC[6] = {0, 0, 1.0, 0, 0.05, 0.1}, nuC[6] = {10, 0, 0.4, 0, 0.1, 0.2};
+        const fc_Mat3 Rc = fc_RotationEB(0, 0.05, 0.1);
+        double cmd[FC_ACT_COUNT];
+        fc_ActuatorCommands(&cfg, &sw, &ci, etaC, nuC, &Rc, 1.1, cmd);
+        CHECK_NEAR(&c, cmd[FC_ACT_RUDDER], 0.196, 1e-12, "autopilot: delta = -K (psi - psi_c) - K T_D r (hand)");
+        CHECK_NEAR(&c, cmd[FC_ACT_RAKE], 0.2000501458, 1e-9,
+                   "ride height: alpha = -K (z - z_c) - K T_D z_dot, z_dot in the earth frame (hand)");
+        CHECK_NEAR(&c, cmd[FC_ACT_TFOIL], -0.041, 1e-12, "T-foil: alpha = -K (theta - theta_c) - K T_D q (hand)");
+        ci.headingTarget = 2.0;
+        fc_ActuatorCommands(&cfg, &sw, &ci, etaC, nuC, &Rc, 1.1, cmd);
+        CHECK_NEAR(&c, cmd[FC_ACT_RUDDER], 35 * DEG, 1e-12, "autopilot: 7.596 rad saturated at 35 deg");
+        const fc_Actuator *ra = &cfg.actuator[FC_ACT_RUDDER];
+        CHECK_NEAR(&c, fc_ActuatorRate(ra, 0.1 + 1e-4, 0.1), 2e-3, 2e-8, "actuator near its command: (c - a) / 0.05 s");
+        CHECK_NEAR(&c, fc_ActuatorRate(ra, -1.0, 0.1), -30 * DEG, 1e-9, "actuator far from its command: the rate");
+    }
+
     /* the heading autopilot (H 30) brings the bow to its set point, and the
      * rudder never moves faster than its rate limit (30 deg/s) */
     {
