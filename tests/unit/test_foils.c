@@ -73,6 +73,17 @@ int main(void)
         /* the lift is normal to the flow, so its y component is side cos(beta) */
         CHECK_TRUE(&c, ws.f[1] < 0.0, "shaft: side force against the drift");
         CHECK_NEAR(&c, -ws.f[1] / (side * cos(beta)), 1.0, 0.02, "shaft side force = q A C_L(beta) (drag aside)");
+        /* with the drag: the strip moves along d = (cos beta, sin beta) through
+         * the water at U^2 = 10^2 + 0.5^2; lift L = q A C_L(beta) normal to d
+         * towards starboard, (sin beta, -cos beta), drag D = q A C_D(beta)
+         * along -d, q = 1/2 rho U^2 (the relative flow, not the surge alone);
+         * 20 m down the free-surface factor on the lift is 1 to 1e-5 */
+        double Ls = side, Ds = 0.5 * 1025 * U2 * f->shaftLength * f->shaftChord *
+                               fc_DragCoefficient(&f->section, f->shaftLength / f->shaftChord, beta);
+        CHECK_NEAR(&c, ws.f[1], -Ls * cos(beta) - Ds * sin(beta), 1e-4 * Ls,
+                   "shaft in drift: Y = -(L cos beta + D sin beta), q of the relative flow");
+        CHECK_NEAR(&c, ws.f[0], Ls * sin(beta) - Ds * cos(beta), 1e-4 * Ls,
+                   "shaft in drift: X = L sin beta - D cos beta");
         CHECK_NEAR(&c, ws.f[2], 0.0, 1e-9, "shaft: no vertical force");
     }
     const fc_Surface *T = fc_ModelSurfaces(mL, 1, &n);
