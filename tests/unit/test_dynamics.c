@@ -98,7 +98,11 @@ static void checkPeriod(fc_TestCounts *c, const fc_Config *cfg, fc_ModelDef d, i
     record(m, k, 0.01, t_, x_);
     double T = period(t_, x_, NSAMPLE);
     printf("%-28s period %.6f s, analytic %.6f s, error %.2e\n", what, T, expected, fabs(T / expected - 1.0));
-    CHECK_NEAR(c, T / expected, 1.0, 0.01, what);
+    /* RK4 at 2 ms and the interpolated crossings of 20 s at 10 ms give the
+     * period to about 1e-7; what the checks tell apart is smaller than 1 %:
+     * the roll-yaw coupling Ixz^2 / Iz moves the roll period by 0.2 %, the
+     * heave-pitch coupling C35 the coupled mode's by 0.4 % */
+    CHECK_NEAR(c, T / expected, 1.0, 1e-5, what);
     fc_ModelDestroy(m);
 }
 
@@ -189,6 +193,46 @@ int main(void)
         fc_ModelDestroy(mod);
     }
 
+    /* ---- the damped free decay against the analytic damped oscillator:
+     * B1 = 2 zeta sqrt(C M) (H 18) with yacht.xml's zeta 0.3 in heave and 0.4
+     * in pitch (no quadratic term; linear hydrostatics: S_w / S_w0 = 1), from
+     * x0 at rest: x(t) = x0 e^{-zeta wn t} (cos wd t + zeta / sqrt(1 - zeta^2)
+     * sin wd t), wn = sqrt(C / M), wd = wn sqrt(1 - zeta^2) ---- */
+    {
+        fc_Config dc = loadConfig();
+        dc.linear.heavePitch = 0.0;
+        const int dof[2] = {2, 4};
+        const double zeta[2] = {0.3, 0.4}, x0[2] = {0.05, 0.02};
+        const double wn[2] = {sqrt(dc.linear.heave / m), sqrt(dc.linear.pitch / Iy)};
+        for (int j = 0; j < 2; j++) {
+            CHECK_NEAR(&c, dc.damping.ratio[j ? 2 : 0], zeta[j], 0.0, "yacht.xml's damping ratio");
+            fc_Inputs in = fc_DefaultInputs();
+            d = quietDef(FC_SOLVER_RK4, 0.002);
+            if (j) d.initialPitch = x0[j];
+            else d.initialHeave = x0[j];
+            fc_Model *mod = fc_ModelCreate(&dc, NULL, &d, &in, 0.0, err, sizeof err);
+            CHECK_TRUE(&c, mod != NULL, "%s", err);
+            if (!mod) continue;
+            fc_ModelState st;
+            fc_ModelGetState(mod, &st);
+            const double rest = st.y[dof[j]] - x0[j], wd = wn[j] * sqrt(1 - zeta[j] * zeta[j]);
+            double worst = 0.0;
+            for (int i = 1; i <= 300; i++) {
+                const double t = 0.01 * i;
+                fc_ModelAdvance(mod, t);
+                fc_ModelGetState(mod, &st);
+                const double x = x0[j] * exp(-zeta[j] * wn[j] * t) *
+                                 (cos(wd * t) + zeta[j] / sqrt(1 - zeta[j] * zeta[j]) * sin(wd * t));
+                worst = fmax(worst, fabs(st.y[dof[j]] - rest - x) / x0[j]);
+            }
+            printf("damped %s decay (zeta %.1f) against the analytic oscillator over 3 s: %.2e of the start\n",
+                   j ? "pitch" : "heave", zeta[j], worst);
+            CHECK_NEAR(&c, worst, 0.0, 1e-6, j ? "damped pitch decay: the analytic damped oscillator"
+                                               : "damped heave decay: the analytic damped oscillator");
+            fc_ModelDestroy(mod);
+        }
+    }
+
     /* ---- convergence order against the exact heave oscillation
      * z(t) = zEq + z0 cos(w t) ---- */
     {
@@ -261,8 +305,17 @@ int main(void)
         d.initialSpeed = 3.0;
         d.initialRoll = 0.03;
         fc_Model *mod = fc_ModelCreate(&dampedCfg, NULL, &d, &in, 0.0, err, sizeof err);
-        fc_ModelAdvance(mod, 15.0);
         fc_Outputs out;
+        /* u_dot = (u_target - u) / tau exactly: u(t) = 5 - 2 e^{-t / 1 s} */
+        const double tq[2] = {0.5, 2.0};
+        for (int i = 0; i < 2; i++) {
+            fc_ModelAdvance(mod, tq[i]);
+            fc_ModelOutputs(mod, &out);
+            printf("prescribed speed from 3 m/s: u(%.1f s) = %.9f m/s, 5 - 2 e^-t = %.9f\n", tq[i], out.nu[0],
+                   5.0 - 2.0 * exp(-tq[i]));
+            CHECK_NEAR(&c, out.nu[0], 5.0 - 2.0 * exp(-tq[i]), 1e-6, "u(t) = u_target - (u_target - u0) e^{-t / tau}");
+        }
+        fc_ModelAdvance(mod, 15.0);
         fc_ModelOutputs(mod, &out);
         CHECK_NEAR(&c, out.nu[0], 5.0, 1e-4, "u reaches the set point (time constant 1 s)");
         fc_ModelDestroy(mod);

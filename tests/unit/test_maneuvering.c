@@ -141,6 +141,36 @@ int main(void)
     CHECK_NEAR(&c, port.nu[5], -stbd.nu[5], 0.01 * fabs(port.nu[5]), "mirror: yaw rate");
     CHECK_NEAR(&c, port.speed, stbd.speed, 0.01 * port.speed, "mirror: speed");
 
+    /* the control laws (H 30-32) by hand with the gains of yacht.xml: heading
+     * K 4, T_D 0.005 s at psi 0.1, psi_c 0.15, r 0.2 rad/s: delta = -4 (-0.05)
+     * - 4 0.005 0.2 = 0.196 rad; ride height K 2 rad/m, T_D 2.5e-4 s at z 1.0,
+     * z_c 1.1 m, pitched 0.05 rad bow down at u 10, w 0.4 m/s: the earth-frame
+     * z_dot = -sin(0.05) 10 + cos(0.05) 0.4 = -0.1002918 m/s, rake = 0.2 -
+     * 5e-4 (-0.1002918) = 0.2000501458 rad; T-foil K 4, T_D 2.5e-3 s at theta
+     * 0.05, theta_c 0.04, q 0.1 rad/s: -0.04 - 0.001 = -0.041 rad; psi_c 2:
+     * delta 7.596 rad, saturated at 35 deg. The actuator near its command: da/dt -> (c - a) / T with
+     * T = 0.05 s (1e-4 rad off: 2e-3 rad/s); far from it the rate, 30 deg/s */
+    {
+        fc_ControllerSwitches sw = {true, true, true};
+        fc_Inputs ci = fc_DefaultInputs();
+        ci.headingTarget = 0.15;
+        ci.trimTarget = 0.04;
+        const double etaC[6] = {0, 0, 1.0, 0, 0.05, 0.1}, nuC[6] = {10, 0, 0.4, 0, 0.1, 0.2};
+        const fc_Mat3 Rc = fc_RotationEB(0, 0.05, 0.1);
+        double cmd[FC_ACT_COUNT];
+        fc_ActuatorCommands(&cfg, &sw, &ci, etaC, nuC, &Rc, 1.1, cmd);
+        CHECK_NEAR(&c, cmd[FC_ACT_RUDDER], 0.196, 1e-12, "autopilot: delta = -K (psi - psi_c) - K T_D r (hand)");
+        CHECK_NEAR(&c, cmd[FC_ACT_RAKE], 0.2000501458, 1e-9,
+                   "ride height: alpha = -K (z - z_c) - K T_D z_dot, z_dot in the earth frame (hand)");
+        CHECK_NEAR(&c, cmd[FC_ACT_TFOIL], -0.041, 1e-12, "T-foil: alpha = -K (theta - theta_c) - K T_D q (hand)");
+        ci.headingTarget = 2.0;
+        fc_ActuatorCommands(&cfg, &sw, &ci, etaC, nuC, &Rc, 1.1, cmd);
+        CHECK_NEAR(&c, cmd[FC_ACT_RUDDER], 35 * DEG, 1e-12, "autopilot: 7.596 rad saturated at 35 deg");
+        const fc_Actuator *ra = &cfg.actuator[FC_ACT_RUDDER];
+        CHECK_NEAR(&c, fc_ActuatorRate(ra, 0.1 + 1e-4, 0.1), 2e-3, 2e-8, "actuator near its command: (c - a) / 0.05 s");
+        CHECK_NEAR(&c, fc_ActuatorRate(ra, -1.0, 0.1), -30 * DEG, 1e-9, "actuator far from its command: the rate");
+    }
+
     /* the heading autopilot (H 30) brings the bow to its set point, and the
      * rudder never moves faster than its rate limit (30 deg/s) */
     {
@@ -167,6 +197,37 @@ int main(void)
         CHECK_TRUE(&c, fastest <= 30 * DEG * 1.0001, "rudder rate within 30 deg/s (%g deg/s)", fastest / DEG);
         CHECK_TRUE(&c, fastest > 20 * DEG, "the rudder did move fast at the start (%g deg/s)", fastest / DEG);
         fc_ModelDestroy(ap);
+    }
+
+    /* the hull's lateral force and yaw moment by hand (H 20-21, docs/model.md#hull-forces,
+     * the derivatives of resources/yacht.xml): slenderness s = (0.22 / 13.45)
+     * / (0.15 / 3.00) = 0.327138, q0 = 1/4 rho L T s = 1/4 1025 0.22^2 / 0.05
+     * = 248.05 kg/m; G at (15505.5, 0, 4522.5) / 2370 m, so each demihull's
+     * reference point is 6.54 - 6.542405 = -0.002405 m along x and -0.11 -
+     * 1.908228 = -2.018228 m along z from G.
+     * Pure sway u = 5, v = 0.5 m/s, U = sqrt(25.25): per hull Y = q0 (Y_v U v
+     * + Y_vvv v^3 / (6 U)) = -371.863 N, N = q0 L (N_v U v + N_vvv v^3 /
+     * (6 U)) = -2258.036 N.m; both hulls: Y = -743.726248 N, N = 2 N_j +
+     * (-0.002405) Y = -4514.282708 N.m, K = 2.018228 Y = -1501.009025 N.m.
+     * Pure yaw u = 5 m/s, r = 0.1 rad/s (no resistance: S_w0 0): the hulls at
+     * y = -+3.841788 m see u = 5 +- 0.384179 and v = r (-0.002405); with
+     * Y_r, N_r: Y = -292.243116 N (2 q0 L Y_r u r = -292.591 of it), N =
+     * -638.855170 N.m (2 q0 L^2 N_r u r = -641.682 of it) */
+    {
+        double etaH[6] = {0, 0, 0, 0, 0, 0}, sway[6] = {5, 0.5, 0, 0, 0, 0}, yaw[6] = {5, 0, 0, 0, 0, 0.1};
+        fc_MassProperties mpH = fc_MassCompose(cfg.component, FC_COMPONENT_COUNT);
+        const double restH[2] = {10, 10}, dryRest[2] = {0, 0}, wetBoth[2] = {1, 1};
+        fc_Kinematics ks = {etaH, sway, fc_RotationEB(0, 0, 0), 0}, ky = {etaH, yaw, fc_RotationEB(0, 0, 0), 0};
+        fc_Wrench ws = fc_HullForces(&cfg, mpH.cg, restH, wetBoth, &ks);
+        fc_Wrench wy = fc_HullForces(&cfg, mpH.cg, dryRest, wetBoth, &ky);
+        printf("hull in sway 0.5 m/s at 5 m/s: Y %.6f N, K %.6f, N %.6f N.m (hand -743.726248, -1501.009025, "
+               "-4514.282708); yaw 0.1 rad/s: Y %.6f N, N %.6f N.m (hand -292.243116, -638.855170)\n",
+               ws.f[1], ws.f[3], ws.f[5], wy.f[1], wy.f[5]);
+        CHECK_NEAR(&c, ws.f[1], -743.726248, 1e-5, "hull side force in sway (Y_v, Y_vvv; hand)");
+        CHECK_NEAR(&c, ws.f[5], -4514.282708, 1e-5, "hull yaw moment in sway (N_v, N_vvv; hand)");
+        CHECK_NEAR(&c, ws.f[3], -1501.009025, 1e-5, "hull roll moment in sway: the side force below G (hand)");
+        CHECK_NEAR(&c, wy.f[1], -292.243116, 1e-5, "hull side force in yaw (Y_r; hand)");
+        CHECK_NEAR(&c, wy.f[5], -638.855170, 1e-5, "hull yaw moment in yaw (N_r; hand)");
     }
 
     /* a flying hull stops contributing (H 22) */
