@@ -212,7 +212,9 @@ static void testBox(fc_TestCounts *c)
     double C44 = RHO * G * V * GM;
     printf("box: C44 %.9g, rho g V GM %.9g, relative error %.2e\n", h->linear.roll, C44,
            fabs(h->linear.roll / C44 - 1));
-    CHECK_NEAR(c, h->linear.roll / C44, 1.0, 0.01, "small-heel stiffness rho g V GM");
+    /* central differences of the exact restoring moment: their truncation
+     * (the wall-sided moment is odd in phi) and rounding are near 1e-11 */
+    CHECK_NEAR(c, h->linear.roll / C44, 1.0, 1e-8, "small-heel stiffness rho g V GM");
     /* wall-sided formula, exact while deck and bottom stay out of the water:
      * K = -rho g V sin(phi) (GM + BM tan^2(phi) / 2) */
     const double phis[3] = {0.01, 0.05, 0.1};
