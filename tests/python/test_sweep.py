@@ -577,13 +577,19 @@ def test_journal_read_back(tmp_path):
 def test_case_over_its_time_limit(fmu_path, tmp_path):
     """A case that would run for hours, --case-timeout 4 s, one worker: the
     case is `timeout`, its worker is restarted, and the next case (queued on
-    the same worker) runs."""
+    the same worker) runs. The killed worker's extracted FMU is not left
+    behind: the sweep's temporary folder (TMPDIR) holds no
+    foilcat-maneuver-* folder once it is over."""
     f = straight_sweep(tmp_path / "hang.toml", [4.0], 1.0)
     f.write_text(f.read_text().replace("[[cases]]\nspeed = [4.0]\n", SLOW + "[[cases]]\nspeed = 4.0\n"))
     out = tmp_path / "hang.csv"
+    scratch = tmp_path / "tmp"
+    scratch.mkdir()
     t0 = time.monotonic()
     r = run([f, "--fmu", fmu_path, "--workers", 1, "--case-timeout", 4, "--out", out,
-             "--no-progress"], timeout=120)
+             "--no-progress"], timeout=120, env={**os.environ, "TMPDIR": str(scratch)})
+    left = sorted(str(p.relative_to(scratch)) for p in scratch.rglob("foilcat-maneuver-*"))
+    assert not left, f"extracted FMUs left behind in TMPDIR: {left}"
     rows = {int(x["case"]): x for x in sw.read_table(out)}
     assert rows[0]["status"] == "timeout" and "time limit of 4 s" in rows[0]["error"], rows
     assert "worker restarted" in rows[0]["error"] and 4.0 <= float(rows[0]["wall_time"]) < 30

@@ -25,6 +25,19 @@ class ManeuverError(RuntimeError):
     pass
 
 
+def _scratch_parent():
+    """Where a run extracts the FMU: inside the Dask worker's own local
+    directory when it runs as a sweep's task (distributed purges the folder
+    of a worker that was killed, e.g. restarted by its nanny after
+    --case-timeout, when the next worker starts on that machine, and removes
+    it when the worker closes), else the system's temporary folder (None)."""
+    try:
+        from distributed import get_worker
+        return get_worker().local_directory
+    except (ImportError, ValueError, AttributeError):  # not in a worker
+        return None
+
+
 def _parse_value(type_, text):
     if type_ == "Real":
         return float(text)
@@ -86,7 +99,7 @@ def simulate(logic, fmu=None, speed=5.0, stop_time=None, step=STEP, foils=None, 
             raise ManeuverError(f"--set {name}={text}: {e}") from None
 
     nsteps = max(1, int(math.ceil(stop_time / step - 1e-9)))
-    tmp = tempfile.mkdtemp(prefix="foilcat-maneuver-")
+    tmp = tempfile.mkdtemp(prefix="foilcat-maneuver-", dir=_scratch_parent())
     slave = None
     rows, times = [], []
     stack = contextlib.ExitStack()
