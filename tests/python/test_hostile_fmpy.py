@@ -28,7 +28,7 @@ LIMIT_MIB = 200
 
 # the child: limits itself after importing fmpy, then simulates with the file
 CHILD = r"""
-import json, resource, signal, sys, time
+import json, resource, signal, sys, tempfile, time
 import fmpy
 fmu, config = sys.argv[1], sys.argv[2]
 signal.alarm(30)  # a blocking open ends the child instead of the test
@@ -52,7 +52,7 @@ except Exception as e:
     refused, error = True, str(e)
 elapsed = time.perf_counter() - t0
 print(json.dumps({"refused": refused, "error": error, "messages": messages, "seconds": elapsed,
-                  "rss_before_mb": rss0 / 2**20}))
+                  "rss_before_mb": rss0 / 2**20, "tmp": tempfile.gettempdir()}))
 """ % LIMIT_MIB
 
 
@@ -103,9 +103,13 @@ def make_files(fmu, d):
     return files
 
 
-def measure(fmu, path):
-    """(report dict or None, stderr text, wall seconds, peak RSS MB) of one child."""
-    env = dict(os.environ, OPENBLAS_NUM_THREADS="1", OMP_NUM_THREADS="1")
+def measure(fmu, path, tmpdir):
+    """(report dict or None, stderr text, wall seconds, peak RSS MB) of one child.
+
+    The child's TMPDIR is `tmpdir`: fmpy's simulate_fmu extracts the FMU into a
+    temporary folder that it removes only when the simulation returns, so every
+    refused file would leave one (3-4 MB) in the machine's /tmp."""
+    env = dict(os.environ, OPENBLAS_NUM_THREADS="1", OMP_NUM_THREADS="1", TMPDIR=str(tmpdir))
     r, w = os.pipe()
     e_r, e_w = os.pipe()
     t0 = time.perf_counter()
@@ -142,10 +146,11 @@ CASES = ["entity x 20000 in a value", "entity x 120000 in a value", "entity x 20
 
 
 @pytest.mark.parametrize("label", CASES)
-def test_refused_through_fmpy(fmu_path, hostile, label):
+def test_refused_through_fmpy(fmu_path, hostile, label, tmp_path):
     path, why = hostile[label]
-    report, err, wall, rss = measure(fmu_path, path)
+    report, err, wall, rss = measure(fmu_path, path, tmp_path)
     assert report is not None, f"{label}: the child failed (blocked, or out of its {LIMIT_MIB} MiB?): {err}"
+    assert report["tmp"] == str(tmp_path), f"{label}: fmpy's extraction would be left in {report['tmp']}"
     print(f"{label}: refused in {report['seconds']:.3f} s (process {wall:.2f} s), peak RSS {rss:.1f} MB")
     assert report["refused"], f"{label}: simulate_fmu accepted {path}"
     assert any(why in m for m in report["messages"]), (label, report["messages"])
@@ -160,7 +165,7 @@ def main():
         print("|---|---|---|---|---|---|")
         for label in CASES:
             path, why = files[label]
-            report, err, wall, rss = measure(fmu, path)
+            report, err, wall, rss = measure(fmu, path, d)
             ok = report is not None and report["refused"] and any(why in m for m in report["messages"])
             seconds = f"{report['seconds']:.3f}" if report else "-"
             before = f"{report['rss_before_mb']:.1f}" if report else "-"

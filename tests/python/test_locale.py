@@ -21,12 +21,12 @@ import zipfile
 import pytest
 
 SCRIPT = r'''
-import json, locale, sys
+import json, locale, sys, tempfile
 from fmpy import simulate_fmu
 fmu, config, want = sys.argv[1], sys.argv[2], sys.argv[3]
 if want != "C":
     locale.setlocale(locale.LC_ALL, want)
-out = {"atof": locale.atof("0,5") if want != "C" else None}
+out = {"atof": locale.atof("0,5") if want != "C" else None, "tmp": tempfile.gettempdir()}
 messages = []
 def logger(env, instance, status, category, message):
     messages.append(message.decode())
@@ -53,8 +53,11 @@ def de_locale(tmp_path_factory):
     return d
 
 
-def run(fmu, config, where, locpath):
-    env = dict(os.environ, LOCPATH=str(locpath))
+def run(fmu, config, where, locpath, tmpdir):
+    """What SCRIPT prints. Its TMPDIR is `tmpdir`: fmpy's simulate_fmu leaves
+    its extraction of the FMU behind when the simulation raises (a refused
+    configuration), so in the machine's /tmp every refusal would leave one."""
+    env = dict(os.environ, LOCPATH=str(locpath), TMPDIR=str(tmpdir))
     r = subprocess.run([sys.executable, "-c", SCRIPT, fmu, config, where], capture_output=True, text=True,
                        timeout=120, env=env)
     assert r.returncode == 0, r.stdout + r.stderr
@@ -89,13 +92,14 @@ def ascii_copy(fmu_path, folder):
 def test_decimal_comma_locale_reads_the_same(fmu_path, de_locale, tmp_path):
     ascii_xml, comma_xml = ascii_copy(fmu_path, tmp_path)
     for config in ("", str(ascii_xml)):  # the FMU's own yacht.xml and hull.stl, then an ASCII STL
-        c = run(fmu_path, config, "C", de_locale)
-        de = run(fmu_path, config, "de_DE.UTF-8", de_locale)
+        c = run(fmu_path, config, "C", de_locale, tmp_path)
+        de = run(fmu_path, config, "de_DE.UTF-8", de_locale, tmp_path)
         assert de["atof"] == 0.5, "the locale is not in effect: the test would prove nothing"
         assert c["result"] is not None, c["messages"]
         assert de["result"] == c["result"], f"config '{config or 'yacht.xml'}' under de_DE: {de['messages']}"
     # a decimal comma is not a number in a configuration, under either locale
     for where in ("C", "de_DE.UTF-8"):
-        r = run(fmu_path, str(comma_xml), where, de_locale)
+        r = run(fmu_path, str(comma_xml), where, de_locale, tmp_path)
         assert r["result"] is None, f"'0,22' accepted under {where}"
+        assert r["tmp"] == str(tmp_path), f"fmpy's extraction would be left in {r['tmp']}"
         assert any("<rudder/chord>: '0,22' is not a finite number" in m for m in r["messages"]), r["messages"]
