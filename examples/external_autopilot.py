@@ -77,6 +77,11 @@ class HeadingPID:
         return self.delta
 
 
+class RunError(RuntimeError):
+    """The FMU refused a value or stopped the run (its own message, printed
+    by fmpy's logger on stderr, says why)."""
+
+
 def simulate(fmu, speed, change_deg, external, sets=()):
     """One run; returns the series {name: list} (time, heading order, rudder
     order, and the outputs read)."""
@@ -97,14 +102,23 @@ def simulate(fmu, speed, change_deg, external, sets=()):
             slave.instantiate()
             slave.setupExperiment(startTime=0.0, stopTime=STOP)
             slave.setInteger([vr["foils"], vr["propulsion.mode"]], [0, 1])  # bare hull, speed
-            slave.setReal([vr["initial.speed"], vr["autopilot.speed"], vr["initial.heading"],
-                           vr["autopilot.heading"], vr["rudder.command"]],
-                          [speed, speed, 0.0, 0.0, 0.0])
+            try:
+                slave.setReal([vr["initial.speed"], vr["autopilot.speed"]], [speed, speed])
+            except Exception as e:
+                raise RunError(f"--speed {speed:g}: {e}") from None
+            slave.setReal([vr["initial.heading"], vr["autopilot.heading"], vr["rudder.command"]],
+                          [0.0, 0.0, 0.0])
             slave.setBoolean([vr["rudder.autopilot"]], [not external])
             for name, value in sets:  # --set: after the script's own
-                slave.setReal([vr[name]], [value])
-            slave.enterInitializationMode()
-            slave.exitInitializationMode()
+                try:
+                    slave.setReal([vr[name]], [value])
+                except Exception as e:  # fmpy raises on a status above fmi2Warning
+                    raise RunError(f"--set {name}={value:g}: {e}") from None
+            try:
+                slave.enterInitializationMode()
+                slave.exitInitializationMode()
+            except Exception as e:  # the FMU did not accept the configuration
+                raise RunError(f"initialisation: {e}") from None
             pid = HeadingPID()
             out_vrs = [vr[n] for n in outputs]
             n = int(round(STOP / STEP))
@@ -124,7 +138,10 @@ def simulate(fmu, speed, change_deg, external, sets=()):
                 for name in outputs:
                     series[name].append(values[name])
                 if k < n:
-                    slave.doStep(currentCommunicationPoint=t, communicationStepSize=STEP)
+                    try:
+                        slave.doStep(currentCommunicationPoint=t, communicationStepSize=STEP)
+                    except Exception as e:
+                        raise RunError(f"fmi2DoStep at t = {t:g} s: {e}") from None
             slave.terminate()
     finally:
         if slave is not None:
@@ -218,8 +235,13 @@ def main(argv=None):
         print(f"external_autopilot: FMU not found: {a.fmu} (build it with tools/setup.sh)",
               file=sys.stderr)
         return 1
-    reals = {v.name for v in read_model_description(a.fmu).modelVariables
-             if v.type == "Real" and v.causality == "parameter"}
+    try:
+        md = read_model_description(a.fmu)
+    except Exception as e:  # not a zip, no or a broken modelDescription.xml
+        print(f"external_autopilot: --fmu {a.fmu}: not an FMU: {e}", file=sys.stderr)
+        return 1
+    variables = {v.name: v for v in md.modelVariables}
+    reals = {n for n, v in variables.items() if v.type == "Real" and v.causality == "parameter"}
     sets = []
     for text in a.set:
         name, _, value = text.partition("=")
@@ -228,21 +250,46 @@ def main(argv=None):
         except ValueError:
             number = None
         if name not in reals or number is None or not math.isfinite(number):
+            why = ("the FMU has no variable of that name" if name not in variables else
+                   f"a {variables[name].type} {variables[name].causality}" if name not in reals
+                   else f"{value!r} is not a finite number")
             print(f"external_autopilot: --set {text}: expected NAME=VALUE, NAME a Real parameter "
-                  f"of the FMU and VALUE a finite number", file=sys.stderr)
+                  f"of the FMU and VALUE a finite number ({why})", file=sys.stderr)
             return 2
         sets.append((name, number))
+    if not math.isfinite(a.speed) or a.speed < 0.0:
+        print(f"external_autopilot: --speed must be a finite number of m/s, not negative, "
+              f"got {a.speed:g}", file=sys.stderr)
+        return 2
+    for option, path in (("--out", a.out), ("--plot", a.plot)):
+        folder = os.path.dirname(os.path.abspath(path)) if path else None
+        if folder and not os.path.isdir(folder):
+            print(f"external_autopilot: {option} {path}: no folder {folder}", file=sys.stderr)
+            return 2
+        if path and os.path.isdir(path):
+            print(f"external_autopilot: {option} {path}: a folder, not a file", file=sys.stderr)
+            return 2
     if not (0.0 < abs(a.change) < 180.0):
         print(f"external_autopilot: --change must be within (-180, 180) deg and not 0, "
               f"got {a.change:g}", file=sys.stderr)
         return 2
-    runs = {"external": simulate(a.fmu, a.speed, a.change, True, sets),
-            "internal": simulate(a.fmu, a.speed, a.change, False, sets)}
+    runs = {}
+    for label, external in (("external", True), ("internal", False)):
+        try:
+            runs[label] = simulate(a.fmu, a.speed, a.change, external, sets)
+        except RunError as e:
+            print(f"external_autopilot: the {label} autopilot's run stopped: {e}", file=sys.stderr)
+            return 1
     result = {k: metrics(s, a.change) for k, s in runs.items()}
-    if a.out:
-        write_csv(runs, a.out)
-    if a.plot:
-        plot(runs, a.change, a.plot)
+    for option, path, write in (("--out", a.out, lambda p: write_csv(runs, p)),
+                                ("--plot", a.plot, lambda p: plot(runs, a.change, p))):
+        if path:
+            try:
+                write(path)
+            except OSError as e:
+                print(f"external_autopilot: {option} {path}: cannot write: {e.strerror or e}",
+                      file=sys.stderr)
+                return 1
     if a.json:
         print(json.dumps({k: {m: (None if isinstance(v, float) and not math.isfinite(v) else v)
                               for m, v in r.items()} for k, r in result.items()}))

@@ -115,6 +115,34 @@ def test_external_autopilot_set_refuses_what_is_not_a_real_parameter(fmu_path):
         assert r.returncode == 2 and f"--set {arg}:" in r.stderr and not r.stdout, (arg, r.stderr)
 
 
+def test_external_autopilot_bad_options_are_messages(fmu_path, tmp_path):
+    """A speed, an FMU file, an output path the script cannot use: a message
+    naming the option and the value, no Python traceback. A folder that is
+    missing for --out or --plot is found before any run (status 2), a speed
+    the FMU refuses (outside the range of initial.speed) once the FMU says
+    so (status 1, the FMU's own message above)."""
+    notzip = tmp_path / "not.fmu"
+    notzip.write_text("not a zip\n")
+    cases = [(["--speed", "-5"], 2, "--speed must be a finite number of m/s, not negative, got -5"),
+             (["--speed", "nan"], 2, "got nan"),
+             (["--speed", "31"], 1, "--speed 31: fmi2SetReal failed"),
+             (["--set", "solver.maxStep=-1"], 1, "--set solver.maxStep=-1: fmi2SetReal failed"),
+             (["--fmu", str(notzip)], 1, f"--fmu {notzip}: not an FMU"),
+             (["--out", str(tmp_path / "no" / "x.csv")], 2, f"no folder {tmp_path / 'no'}"),
+             (["--plot", str(tmp_path / "no" / "x.png")], 2, f"no folder {tmp_path / 'no'}"),
+             (["--out", str(tmp_path)], 2, "a folder, not a file")]
+    for args, status, text in cases:
+        cmd = [sys.executable, str(EXAMPLES / "external_autopilot.py")]
+        if "--fmu" not in args:
+            cmd += ["--fmu", fmu_path]
+        r = subprocess.run(cmd + args, capture_output=True, text=True, timeout=60)
+        assert r.returncode == status and text in r.stderr, (args, r.returncode, r.stderr)
+        assert "Traceback" not in r.stderr and not r.stdout, (args, r.stderr)
+    assert "31 is outside [0, 30]" in subprocess.run(
+        [sys.executable, str(EXAMPLES / "external_autopilot.py"), "--fmu", fmu_path, "--speed", "31"],
+        capture_output=True, text=True, timeout=60).stderr
+
+
 def test_external_autopilot_summary_in_the_readme():
     """The plain summary examples/README.md quotes is the script's, of the
     metrics of its .out (which the test above compares with a run)."""
