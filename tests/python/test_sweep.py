@@ -278,6 +278,16 @@ BAD = [
      'set."rudder.command": the turning-circle drives the rudder'),
     ('[grid\nmaneuver = "zigzag"\n', "not valid TOML"),
     ('fmu = "nowhere.fmu"\n[grid]\nmaneuver = "zigzag"\n', "fmu: FMU not found"),
+    # the master's ranges: each case must be one `foilcat` runs (--dry-run)
+    ('[grid]\nmaneuver = "zigzag"\nheading = [10.0, 0.0]\n',
+     "grid.heading: must be above 0 and at most 90 deg, got 0.0"),
+    ('[grid]\nmaneuver = "zigzag"\nheading = 120\n', "grid.heading: must be above 0 and at most 90"),
+    ('[grid]\nmaneuver = "turning-circle"\nrudder = 100\n', "grid.rudder: must be within -90 to 90"),
+    ('[grid]\nmaneuver = "zigzag"\nrudder = 0.0\n', "rudder: a zigzag needs a rudder angle other than 0"),
+    ('[grid]\nmaneuver = "zigzag"\n[[cases]]\nrudder = [10.0, 0.0]\n',
+     "cases[0]: rudder: a zigzag needs a rudder angle other than 0"),
+    ('[grid]\nmaneuver = "polar"\ntws = 70\ntwa = 90\n', "grid.tws: must be at most 60 m/s"),
+    ('[grid]\nmaneuver = "polar"\ntws = 10\n', "a polar needs grid keys tws and twa"),
 ]
 
 

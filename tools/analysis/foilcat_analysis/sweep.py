@@ -169,6 +169,14 @@ def _check_param(where, key, v):
         raise SweepFileError(f"{where}: must be within 0 to 180 deg, got {v!r}")
     if key in ("speed", "approach", "tws") and v < 0.0:
         raise SweepFileError(f"{where}: must not be negative, got {v!r}")
+    # the master's ranges (tools/master/maneuver.c, polar.c), so that every
+    # case is one the master runs (--dry-run's command lines)
+    if key == "rudder" and not abs(v) <= 90.0:
+        raise SweepFileError(f"{where}: must be within -90 to 90 deg, got {v!r}")
+    if key == "heading" and not 0.0 < v <= 90.0:
+        raise SweepFileError(f"{where}: must be above 0 and at most 90 deg, got {v!r}")
+    if key == "tws" and not v <= 60.0:
+        raise SweepFileError(f"{where}: must be at most 60 m/s, got {v!r}")
     return v
 
 
@@ -286,8 +294,11 @@ def load_sweep(path, fmu=None):
         keys = [k for k in PARAMS if k in p] + [("set", n) for n in s]
         lists = [p[k] if isinstance(k, str) else s[k[1]] for k in keys]
         for combo in itertools.product(*lists):
-            case = make_case({k: v for k, v in zip(keys, combo) if isinstance(k, str)},
-                             [(k[1], v) for k, v in zip(keys, combo) if not isinstance(k, str)])
+            try:
+                case = make_case({k: v for k, v in zip(keys, combo) if isinstance(k, str)},
+                                 [(k[1], v) for k, v in zip(keys, combo) if not isinstance(k, str)])
+            except SweepFileError as e:
+                raise SweepFileError(f"{where if 'cases' in doc else path}: {e}") from None
             if case["maneuver"] != "straight" and any(n == "rudder.command" for n, _ in case["set"]):
                 raise SweepFileError(f'{where if "cases" in doc else path}: set."rudder.command": '
                                      f"the {case['maneuver']} drives the rudder (only a straight "
@@ -311,6 +322,9 @@ def make_case(params, sets):
         c[k] = float(c[k])
     if m in USES_RUDDER:
         c["rudder"] = float(c.get("rudder", RUDDER_DEFAULT[m]))
+        if m == "zigzag" and c["rudder"] == 0.0:
+            raise SweepFileError("rudder: a zigzag needs a rudder angle other than 0 (> 0: the "
+                                 "first execute to port, < 0: to starboard), got 0.0")
     else:
         c["rudder"] = c["approach"] = None
     c["heading"] = float(c.get("heading", HEADING_DEFAULT)) if m in USES_HEADING else None
