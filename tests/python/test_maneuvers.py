@@ -102,6 +102,40 @@ def test_script_refuses_bad_input(fmu_path, tmp_path):
     assert r.returncode == 1 and "no.such.variable" in r.stderr
 
 
+@pytest.mark.parametrize("args,message", [
+    (["zigzag", "--heading", "0"], "--heading must be above 0 and at most 90 deg, got 0"),
+    (["zigzag", "--heading", "120"], "--heading must be above 0 and at most 90 deg, got 120"),
+    (["zigzag", "--rudder", "0"], "--rudder for zigzag must be within -90..90 deg and not 0, got 0"),
+    (["turning-circle", "--rudder", "100"], "--rudder must be within -90..90 deg, got 100"),
+    (["turning-circle", "--speed", "nan"], "--speed must be a finite number, got nan"),
+    (["turning-circle", "--stop-time", "0"], "--stop-time must be positive, got 0"),
+    (["zigzag", "--approach", "-1"], "--approach must not be negative, got -1"),
+])
+def test_script_refuses_what_the_master_refuses(fmu_path, args, message):
+    """The master's ranges (tools/master/maneuver.c): status 2 and a message
+    naming the option and its value, before any run (a zigzag with a checking
+    heading of 0 ran through fmpy and printed metrics)."""
+    r = subprocess.run(ANALYSIS + args + ["--fmu", fmu_path], capture_output=True, text=True,
+                       timeout=60)
+    assert r.returncode == 2 and message in r.stderr and not r.stdout, (r.returncode, r.stderr)
+
+
+def test_table_of_a_missing_or_bad_file(tmp_path):
+    """`table` names a missing file as missing (it said 'Expecting value: line
+    1 column 1'), a file that is no metrics object as such, and exits 1 when
+    any file could not be read, after the table of the others."""
+    good = tmp_path / "good.json"
+    good.write_text(json.dumps({"tactical_diameter": 30.0}))
+    (tmp_path / "list.json").write_text("[1, 2]")
+    r = subprocess.run(ANALYSIS + ["table", str(good), str(tmp_path / "none.json"),
+                                   str(tmp_path / "list.json")],
+                       capture_output=True, text=True, timeout=60)
+    assert r.returncode == 1 and "good" in r.stdout, (r.returncode, r.stdout, r.stderr)
+    assert f"{tmp_path / 'none.json'}: no such file" in r.stderr, r.stderr
+    assert f"{tmp_path / 'list.json'}: not a metrics JSON object" in r.stderr, r.stderr
+    assert "Traceback" not in r.stderr
+
+
 # ---------------------------------------------------------------------------
 # the C master and the fmpy script on the same cases
 

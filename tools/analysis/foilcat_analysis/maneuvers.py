@@ -68,12 +68,16 @@ def main(argv=None):
     a = ap.parse_args(argv)
 
     if a.cmd == "table":
-        results = []
+        results, bad = [], 0
         for p in a.json_files:
             try:
+                if not os.path.isfile(p):  # (load_metrics reads JSON text too)
+                    raise OSError("no such file")
                 results.append((os.path.splitext(os.path.basename(p))[0], load_metrics(p)))
-            except (OSError, ValueError) as e:
-                print(f"maneuvers: {p}: {e}", file=sys.stderr)
+            except (OSError, ValueError, AttributeError) as e:
+                print(f"maneuvers: {p}: {e if isinstance(e, OSError) else f'not a metrics JSON object ({e})'}",
+                      file=sys.stderr)
+                bad += 1
         if not results:
             return 1
         print(metrics_table(results))
@@ -89,7 +93,7 @@ def main(argv=None):
         if a.json_out:
             with open(a.json_out, "w") as f:
                 json.dump(to_jsonable(dict(results)), f, indent=1)
-        return 0
+        return 1 if bad else 0
 
     if a.cmd == "metrics":
         s = read_csv(a.csv)
@@ -103,6 +107,24 @@ def main(argv=None):
             print_metrics(f"maneuvers metrics {a.kind} ({a.csv})", m)
         return 0
 
+    # the master's ranges (tools/master/maneuver.c), so that a run here is one
+    # `foilcat turning-circle` / `foilcat zigzag` runs too
+    checks = [("--speed", a.speed, lambda v: v >= 0.0, "must not be negative"),
+              ("--step", a.step, lambda v: v > 0.0, "must be positive"),
+              ("--approach", a.approach, lambda v: v >= 0.0, "must not be negative"),
+              ("--stop-time", a.stop_time, lambda v: v is None or v > 0.0, "must be positive")]
+    if a.cmd == "zigzag":
+        checks += [("--rudder", a.rudder, lambda v: v != 0.0 and abs(v) <= 90.0,
+                    "for zigzag must be within -90..90 deg and not 0"),
+                   ("--heading", a.heading, lambda v: 0.0 < v <= 90.0,
+                    "must be above 0 and at most 90 deg")]
+    else:
+        checks += [("--rudder", a.rudder, lambda v: abs(v) <= 90.0, "must be within -90..90 deg")]
+    for option, value, ok, rule in checks:
+        if value is not None and not (math.isfinite(value) and ok(value)):
+            why = rule if math.isfinite(value) else "must be a finite number"
+            print(f"maneuvers: {option} {why}, got {value:g}", file=sys.stderr)
+            return 2
     settings = []
     for spec in a.set:
         if "=" not in spec:
