@@ -175,8 +175,12 @@ def test_scheduler_by_hand_matches_master(cases_file, master_results, fmu_path, 
     the address read back from --scheduler-file), one `dask worker` with
     one thread, both started in an empty folder without the project on
     their Python path; the sweep goes there with --scheduler, then with
-    --ship-fmu; both are stopped with SIGTERM and must exit cleanly."""
+    --ship-fmu; both are stopped with SIGTERM and must exit cleanly. The
+    shipped FMU goes into the worker's local directory, not its TMPDIR."""
     env = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}
+    scratch = tmp_path / "tmp"
+    scratch.mkdir()
+    env["TMPDIR"] = str(scratch)
     sched_file = tmp_path / "scheduler.json"
     work = tmp_path / "cwd"
     work.mkdir()
@@ -210,6 +214,8 @@ def test_scheduler_by_hand_matches_master(cases_file, master_results, fmu_path, 
         rc_s = _stop(sched, "dask scheduler", slog)
     assert rc_w == 0, wlog.read_text()
     assert rc_s == 0, slog.read_text()
+    left = sorted(p.name for p in scratch.rglob("foilcat-*"))
+    assert not left, f"left in the worker's TMPDIR: {left}"
 
 
 def test_failing_cases_are_rows(fmu_path, tmp_path):

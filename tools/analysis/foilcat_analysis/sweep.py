@@ -399,11 +399,14 @@ def select(cases, filters=(), limit=None):
 def local_fmu(ref):
     """The worker's path to the FMU: `ref` is a path (shared file system) or
     ("fmu-bytes", sha256, bytes) from --ship-fmu, written once per worker
-    machine to its temporary folder."""
+    into its local directory (removed with the worker, as the cases'
+    extractions are: fmpy_driver._scratch_parent), else to the temporary
+    folder."""
     if isinstance(ref, str):
         return ref
     _, digest, data = ref
-    path = os.path.join(tempfile.gettempdir(), f"foilcat-sweep-{digest[:16]}.fmu")
+    folder = drv._scratch_parent() or tempfile.gettempdir()
+    path = os.path.join(folder, f"foilcat-sweep-{digest[:16]}.fmu")
     if not os.path.isfile(path):
         fd, tmp = tempfile.mkstemp(suffix=".fmu", dir=os.path.dirname(path))
         with os.fdopen(fd, "wb") as f:
