@@ -214,3 +214,25 @@ def test_sailing_cases(study, constants):
         assert done, ratios
         for q in done:
             assert 0.0 < num(q["pitch_ratio"]) < 10.0, q
+
+
+@pytest.mark.parametrize("command", ["studies", "physics"])
+@pytest.mark.parametrize("args,message", [
+    (["--jobs", "0"], "--jobs 0: must be at least 1"),
+    (["--fmu", "/nonexistent/x.fmu"], "--fmu /nonexistent/x.fmu: no such file"),
+    (["--config", "/nonexistent/yacht.xml"], "--config /nonexistent/yacht.xml: no such file"),
+    (["--set", "rudder.gain=1"], "--set rudder.gain=1: the FMU has no variable 'rudder.gain'"),
+    (["--set", "solver.maxStep"], "--set solver.maxStep: expected NAME=VALUE"),
+])
+def test_bad_run_arguments_refused_before_any_case(fmu_path, tmp_path, command, args, message):
+    """An option every case would fail on is refused before the first case,
+    status 2, naming the option and its value, and the results folder is
+    not touched (before: --jobs 0 ran one at a time; a missing --fmu or
+    --config, an unknown --set variable made every case fail or be skipped,
+    one note per case, over the earlier results)."""
+    out = tmp_path / "results"
+    fmu = [] if "--fmu" in args else ["--fmu", fmu_path]
+    r = subprocess.run(ANALYSIS + [command, "--out", str(out)] + fmu + args,
+                       capture_output=True, text=True, timeout=120)
+    assert r.returncode == 2 and message in r.stderr, (r.returncode, r.stderr[-2000:])
+    assert not out.exists()

@@ -13,7 +13,7 @@ import threading
 
 from .files import read_csv
 from .fmpy_driver import classify_failure
-from .paths import default_master
+from .paths import default_fmu, default_master
 
 OK, REFUSED, FAILED = "ok", "refused", "failed"
 
@@ -131,11 +131,33 @@ def add_run_arguments(ap, out):
 
 
 def check_run_arguments(ap, a, tag, studies):
-    """Refuses unknown study names (through ap.error) and a missing master
-    (a message, status 1); 0 when the run can go."""
+    """Refuses, before any case runs, unknown study names, a --jobs below 1,
+    an --fmu or --config that is not a file and a --set that is not
+    NAME=VALUE or names no variable of the FMU (through ap.error: status 2),
+    and a missing master (a message, status 1); 0 when the run can go.
+    (Each of these made every case fail or be skipped, one note per case.)"""
     unknown = [x for x in a.study if x not in ("all",) + tuple(studies)]
     if unknown:
         ap.error(f"unknown study {', '.join(unknown)} (all, {', '.join(studies)})")
+    if a.jobs < 1:
+        ap.error(f"--jobs {a.jobs}: must be at least 1")
+    for option, path in (("--fmu", a.fmu), ("--config", a.config)):
+        if path is not None and not os.path.isfile(path):
+            ap.error(f"{option} {path}: no such file")
+    fmu = a.fmu or default_fmu()
+    names = None
+    if os.path.isfile(fmu):
+        from fmpy import read_model_description
+        try:
+            names = {v.name for v in read_model_description(fmu).modelVariables}
+        except Exception as e:  # not an FMU: the master says so too
+            ap.error(f"--fmu {fmu}: cannot read its model description: {e}")
+    for text in a.set:
+        name, eq, _ = text.partition("=")
+        if not eq or not name:
+            ap.error(f"--set {text}: expected NAME=VALUE")
+        if names is not None and name not in names:
+            ap.error(f"--set {text}: the FMU has no variable '{name}' (see modelDescription.xml)")
     if not os.access(a.master, os.X_OK):
         print(f"{tag}: the C master {a.master} is missing (build it with tools/setup.sh)", file=sys.stderr)
         return 1
