@@ -175,8 +175,12 @@ def test_scheduler_by_hand_matches_master(cases_file, master_results, fmu_path, 
     the address read back from --scheduler-file), one `dask worker` with
     one thread, both started in an empty folder without the project on
     their Python path; the sweep goes there with --scheduler, then with
-    --ship-fmu; both are stopped with SIGTERM and must exit cleanly."""
+    --ship-fmu; both are stopped with SIGTERM and must exit cleanly. The
+    shipped FMU goes into the worker's local directory, not its TMPDIR."""
     env = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}
+    scratch = tmp_path / "tmp"
+    scratch.mkdir()
+    env["TMPDIR"] = str(scratch)
     sched_file = tmp_path / "scheduler.json"
     work = tmp_path / "cwd"
     work.mkdir()
@@ -210,6 +214,8 @@ def test_scheduler_by_hand_matches_master(cases_file, master_results, fmu_path, 
         rc_s = _stop(sched, "dask scheduler", slog)
     assert rc_w == 0, wlog.read_text()
     assert rc_s == 0, slog.read_text()
+    left = sorted(p.name for p in scratch.rglob("foilcat-*"))
+    assert not left, f"left in the worker's TMPDIR: {left}"
 
 
 def test_failing_cases_are_rows(fmu_path, tmp_path):
@@ -278,6 +284,16 @@ BAD = [
      'set."rudder.command": the turning-circle drives the rudder'),
     ('[grid\nmaneuver = "zigzag"\n', "not valid TOML"),
     ('fmu = "nowhere.fmu"\n[grid]\nmaneuver = "zigzag"\n', "fmu: FMU not found"),
+    # the master's ranges: each case must be one `foilcat` runs (--dry-run)
+    ('[grid]\nmaneuver = "zigzag"\nheading = [10.0, 0.0]\n',
+     "grid.heading: must be above 0 and at most 90 deg, got 0.0"),
+    ('[grid]\nmaneuver = "zigzag"\nheading = 120\n', "grid.heading: must be above 0 and at most 90"),
+    ('[grid]\nmaneuver = "turning-circle"\nrudder = 100\n', "grid.rudder: must be within -90 to 90"),
+    ('[grid]\nmaneuver = "zigzag"\nrudder = 0.0\n', "rudder: a zigzag needs a rudder angle other than 0"),
+    ('[grid]\nmaneuver = "zigzag"\n[[cases]]\nrudder = [10.0, 0.0]\n',
+     "cases[0]: rudder: a zigzag needs a rudder angle other than 0"),
+    ('[grid]\nmaneuver = "polar"\ntws = 70\ntwa = 90\n', "grid.tws: must be at most 60 m/s"),
+    ('[grid]\nmaneuver = "polar"\ntws = 10\n', "a polar needs grid keys tws and twa"),
 ]
 
 
@@ -577,13 +593,19 @@ def test_journal_read_back(tmp_path):
 def test_case_over_its_time_limit(fmu_path, tmp_path):
     """A case that would run for hours, --case-timeout 4 s, one worker: the
     case is `timeout`, its worker is restarted, and the next case (queued on
-    the same worker) runs."""
+    the same worker) runs. The killed worker's extracted FMU is not left
+    behind: the sweep's temporary folder (TMPDIR) holds no
+    foilcat-maneuver-* folder once it is over."""
     f = straight_sweep(tmp_path / "hang.toml", [4.0], 1.0)
     f.write_text(f.read_text().replace("[[cases]]\nspeed = [4.0]\n", SLOW + "[[cases]]\nspeed = 4.0\n"))
     out = tmp_path / "hang.csv"
+    scratch = tmp_path / "tmp"
+    scratch.mkdir()
     t0 = time.monotonic()
     r = run([f, "--fmu", fmu_path, "--workers", 1, "--case-timeout", 4, "--out", out,
-             "--no-progress"], timeout=120)
+             "--no-progress"], timeout=120, env={**os.environ, "TMPDIR": str(scratch)})
+    left = sorted(str(p.relative_to(scratch)) for p in scratch.rglob("foilcat-maneuver-*"))
+    assert not left, f"extracted FMUs left behind in TMPDIR: {left}"
     rows = {int(x["case"]): x for x in sw.read_table(out)}
     assert rows[0]["status"] == "timeout" and "time limit of 4 s" in rows[0]["error"], rows
     assert "worker restarted" in rows[0]["error"] and 4.0 <= float(rows[0]["wall_time"]) < 30
