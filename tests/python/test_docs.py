@@ -131,8 +131,14 @@ def test_usage_snippet_runs(index, fmu_path, tmp_path):
     code, expect = doc_snippets()[index]
     (tmp_path / "build").mkdir()
     os.symlink(os.path.abspath(fmu_path), tmp_path / "build" / "FoilingCatamaran.fmu")
-    r = subprocess.run([sys.executable, "-c", code], cwd=tmp_path, capture_output=True, text=True, timeout=120)
+    tmp = tmp_path / "tmp"  # the snippet's temporary folder: readers copy what it leaves behind
+    tmp.mkdir()
+    env = dict(os.environ, TMPDIR=str(tmp))
+    r = subprocess.run([sys.executable, "-c", code], cwd=tmp_path, capture_output=True, text=True, timeout=120,
+                       env=env)
     assert r.returncode == 0, f"docs/usage.md snippet {index + 1} failed:\n{code}\n{r.stdout}\n{r.stderr}"
+    left = sorted(p.name for p in tmp.iterdir())
+    assert not left, f"docs/usage.md snippet {index + 1} left in the temporary folder: {left}"
     if expect:
         assert re.search(expect, r.stdout), f"snippet {index + 1}: /{expect}/ not in its output:\n{r.stdout}"
     printed = " ".join(r.stdout.split())
