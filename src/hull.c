@@ -232,7 +232,13 @@ static bool reorderMesh(fc_Hull *h, const SortItem *items)
     return ok;
 }
 
-/* Each node's own vertices (hull.h). Vertices are numbered by first use in
+static int compareInt(const void *a, const void *b)
+{
+    const int x = *(const int *)a, y = *(const int *)b;
+    return (x > y) - (x < y);
+}
+
+/* Each node's own vertices and each leaf's borrowed ones (hull.h). Vertices are numbered by first use in
  * leaf order, so a leaf's own ones are those above all earlier leaves'. */
 static bool vertexRanges(fc_Hull *h)
 {
@@ -250,6 +256,42 @@ static bool vertexRanges(fc_Hull *h)
                 if (m->tri[jj][c] >= next) next = m->tri[jj][c] + 1;
         nd->vcount = next - nd->vfirst;
     }
+    /* each leaf's borrowed vertices: those its facets use below its own */
+    h->borrowed = malloc((3 * (size_t)m->ntri + 1) * sizeof *h->borrowed);
+    h->borrowedStart = calloc((size_t)h->nnode + 1, sizeof *h->borrowedStart);
+    if (!h->borrowed || !h->borrowedStart) {
+        free(leafAt);
+        return false;
+    }
+    int *count = h->borrowedStart + 1, nb = 0; /* count[k]: node k's, summed below */
+    for (int j = 0; j < m->ntri; j += h->node[leafAt[j]].count) { /* the leaves' lists, in leaf order */
+        const int k = leafAt[j], b0 = nb;
+        const fc_BvhNode *nd = &h->node[k];
+        for (int jj = nd->first; jj < nd->first + nd->count; jj++)
+            for (int c = 0; c < 3; c++)
+                if (m->tri[jj][c] < nd->vfirst) h->borrowed[nb++] = m->tri[jj][c];
+        qsort(h->borrowed + b0, (size_t)(nb - b0), sizeof *h->borrowed, compareInt);
+        int u = b0;
+        for (int i = b0; i < nb; i++)
+            if (u == b0 || h->borrowed[i] != h->borrowed[u - 1]) h->borrowed[u++] = h->borrowed[i];
+        nb = u;
+        count[k] = nb - b0;
+    }
+    /* the lists lie in leaf order; node numbers are not in leaf order: move
+     * each leaf's list to where the start array puts it */
+    int *sorted = malloc(((size_t)nb + 1) * sizeof *sorted);
+    if (!sorted) {
+        free(leafAt);
+        return false;
+    }
+    for (int k = 0; k < h->nnode; k++) h->borrowedStart[k + 1] += h->borrowedStart[k];
+    for (int j = 0, at = 0; j < m->ntri; j += h->node[leafAt[j]].count) {
+        const int k = leafAt[j], n = h->borrowedStart[k + 1] - h->borrowedStart[k];
+        memcpy(sorted + h->borrowedStart[k], h->borrowed + at, (size_t)n * sizeof *sorted);
+        at += n;
+    }
+    free(h->borrowed);
+    h->borrowed = sorted;
     free(leafAt);
     /* children come after their parent: ranges bottom-up */
     for (int k = h->nnode - 1; k >= 0; k--) {
@@ -545,9 +587,12 @@ static void stiffness(Statics *st, const double x[3], fc_LinearHydrostatics *c)
 void fc_HullDestroy(fc_Hull *h)
 {
     if (!h) return;
-    free(h->block);
+    /* reverse order of creation */
     free(h->shellArea);
     free(h->integral);
+    free(h->block);
+    free(h->borrowedStart);
+    free(h->borrowed);
     free(h->node);
     fc_MeshFree(&h->mesh);
     free(h);

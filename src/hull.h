@@ -97,6 +97,10 @@ struct fc_Hull {
     fc_FacetArrays f;
     fc_VertexArrays v;
     fc_BvhNode *node;      /* node 0 is the root; children come after their parent */
+    int *borrowed;         /* the vertices node k's facets use that are own vertices of earlier
+                              leaves (a leaf's borrowed vertices; none for an inner node):
+                              borrowed[borrowedStart[k] .. borrowedStart[k + 1] - 1], ascending */
+    int *borrowedStart;    /* nnode + 1 entries */
     fc_SurfaceIntegrals *integral; /* per node */
     double *shellArea;     /* per node and shell: node * nshell + shell [m^2] */
     int nnode;

@@ -17,10 +17,11 @@
  * of every wet node and crossed leaf (hull.h), once per vertex: elevation
  * and dynamic pressure q, and for the wet ones the hydrostatic and
  * Froude-Krylov forces of their whole facets, -sum p_v W_v and -sum p_v U_v
- * (exact: the midpoint rule regrouped by vertex); 3. the facets of the
- * crossed leaves: the wetted surface, and for each facet the surface cuts
- * the force of its wet part less what its wet vertices gave (a crossed
- * leaf's facet may also need a vertex of a dry leaf: computed then, once).
+ * (exact: the midpoint rule regrouped by vertex), then the wave at the
+ * crossed leaves' borrowed vertices (hull.h) that belong to dry leaves; 3.
+ * the facets of the crossed leaves: the wetted surface, and for each facet
+ * the surface cuts the force of its wet part less what its wet vertices
+ * gave.
  *
  * A facet the surface cuts: its odd vertex A (the one wet vertex, or the
  * one dry vertex) and the points P1, P2 where the depth, linear along the
@@ -305,9 +306,9 @@ static void vertexRange(const Eval *e, int v0, int v1, Acc *acc)
     for (int i = 0; i < 6; i++) acc->fk[i] += F[i], acc->hs[i] += H[i];
 }
 
-/* The wave at n <= 12 vertices not computed yet in this evaluation: a
- * crossed leaf's facets may use vertices of a leaf that was not visited
- * (one wholly dry). */
+/* The wave at n vertices not computed yet in this evaluation (the
+ * borrowed vertices of crossed leaves that belong to leaves not visited:
+ * wholly dry ones). */
 static void missingVertices(const Eval *e, const int *idx, int n)
 {
     const fc_Hull *h = e->h;
@@ -346,24 +347,9 @@ INLINE void facetRangeIn(const Eval *e, int first, int count, int shell, Acc *ac
     fc_v4 wettedLeaf = zero, hs[6], fk[6];
     for (int i = 0; i < 6; i++) hs[i] = fk[i] = zero;
     const double *wsEta = e->ws->eta, *wsQ = e->ws->q;
-    const unsigned *wsStamp = e->ws->stamp, now = e->ws->stampNow;
     for (int j = first; j < first + count; j += 4) {
         fc_v4 x[3], y[3], z[3], zE[3], s[3], eta[3], q[3];
         fc_v4i wet[3];
-        if (waves) {
-            if (!(fc_allEqual(wsStamp, f->vi[0] + j, now) & fc_allEqual(wsStamp, f->vi[1] + j, now) &
-                  fc_allEqual(wsStamp, f->vi[2] + j, now))) {
-                int missing[12], nm = 0;
-                for (int c = 0; c < 3; c++)
-                    for (int l = 0; l < 4; l++) {
-                        const int v = f->vi[c][j + l];
-                        bool dup = wsStamp[v] == now;
-                        for (int i = 0; i < nm; i++) dup |= missing[i] == v;
-                        if (!dup) missing[nm++] = v;
-                    }
-                missingVertices(e, missing, nm);
-            }
-        }
         for (int c = 0; c < 3; c++) {
             x[c] = fc_ld(f->x[c] + j), y[c] = fc_ld(f->y[c] + j), z[c] = fc_ld(f->z[c] + j);
             zE[c] = (k0 * x[c] + k1 * y[c] + k2 * z[c]) + Z;
@@ -474,7 +460,7 @@ INLINE void facetRangeIn(const Eval *e, int first, int count, int shell, Acc *ac
     for (int i = 0; i < 6; i++) acc->hs[i] += hs[i], acc->fk[i] += fk[i];
 }
 
-static void facetRangeCalm(const Eval *e, int first, int count, int shell, Acc *acc)
+INLINE void facetRangeCalm(const Eval *e, int first, int count, int shell, Acc *acc)
 {
     facetRangeIn(e, first, count, shell, acc, false, false);
 }
@@ -603,6 +589,20 @@ static void walkWaves(const Eval *e, Acc *acc)
         else leaves[nleaf++] = node;
     }
     for (int i = 0; i < nrun; i++) vertexRange(e, runs[2 * i], runs[2 * i + 1], acc);
+    /* the crossed leaves' borrowed vertices that no visited node owns */
+    const unsigned now = e->ws->stampNow;
+    unsigned *stamp = e->ws->stamp;
+    int pending[64], np = 0;
+    for (int i = 0; i < nleaf; i++) {
+        for (int b = h->borrowedStart[leaves[i]]; b < h->borrowedStart[leaves[i] + 1]; b++) {
+            const int v = h->borrowed[b];
+            if (stamp[v] == now) continue;
+            stamp[v] = now;
+            pending[np++] = v;
+            if (np == 64) missingVertices(e, pending, np), np = 0;
+        }
+    }
+    if (np > 0) missingVertices(e, pending, np);
     for (int i = 0; i < nleaf; i++) {
         const fc_BvhNode *nd = &h->node[leaves[i]];
         facetRangeWaves(e, nd->first, nd->count, nd->shell, acc);

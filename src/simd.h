@@ -101,12 +101,6 @@ static inline fc_v4 fc_gather(const double *p, const int *ix)
     return (fc_v4){p[ix[0]], p[ix[1]], p[ix[2]], p[ix[3]]};
 }
 
-/* whether p[ix[l]] == v for the four lanes */
-static inline int fc_allEqual(const unsigned *p, const int *ix, unsigned v)
-{
-    return (p[ix[0]] == v) & (p[ix[1]] == v) & (p[ix[2]] == v) & (p[ix[3]] == v);
-}
-
 /* the sign bits of the lanes of a mask, one bit per lane */
 static inline int fc_bits(fc_v4i m)
 {
