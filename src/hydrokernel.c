@@ -336,8 +336,8 @@ static inline fc_v4 pick(fc_v4i o0, fc_v4i o1, fc_v4 a0, fc_v4 a1, fc_v4 a2)
  * calm water (waves false: the depth is z_E) or in waves (with or without
  * Froude-Krylov): an inline body for each, so neither carries the other's
  * code. */
-INLINE void facetRangeIn(const Eval *e, int first, int count, int shell, Acc *acc, const bool waves,
-                         const bool wantFK)
+INLINE void facetRangeIn(const Eval *e, int first, int count, int shell, Acc *acc, fc_v4 *hsSum, fc_v4 *fkSum,
+                         const bool waves, const bool wantFK)
 {
     const fc_Hull *h = e->h;
     const fc_FacetArrays *f = &h->f;
@@ -457,20 +457,33 @@ INLINE void facetRangeIn(const Eval *e, int first, int count, int shell, Acc *ac
         acc->wetted += a;
         acc->shell[shell] += a;
     }
-    for (int i = 0; i < 6; i++) acc->hs[i] += hs[i], acc->fk[i] += fk[i];
+    for (int i = 0; i < 6; i++) hsSum[i] += hs[i], fkSum[i] += fk[i];
 }
 
 INLINE void facetRangeCalm(const Eval *e, int first, int count, int shell, Acc *acc)
 {
-    facetRangeIn(e, first, count, shell, acc, false, false);
+    facetRangeIn(e, first, count, shell, acc, acc->hs, acc->fk, false, false);
 }
 
-static void facetRangeWaves(const Eval *e, int first, int count, int shell, Acc *acc)
+/* The crossed leaves in waves, one after the other (their sums added to
+ * acc's in that order, as leaf by leaf; kept in locals between leaves). */
+INLINE void crossedLeavesIn(const Eval *e, const int *leaves, int n, Acc *acc, const bool wantFK)
+{
+    fc_v4 hs[6], fk[6];
+    for (int i = 0; i < 6; i++) hs[i] = acc->hs[i], fk[i] = acc->fk[i];
+    for (int i = 0; i < n; i++) {
+        const fc_BvhNode *nd = &e->h->node[leaves[i]];
+        facetRangeIn(e, nd->first, nd->count, nd->shell, acc, hs, fk, true, wantFK);
+    }
+    for (int i = 0; i < 6; i++) acc->hs[i] = hs[i], acc->fk[i] = fk[i];
+}
+
+static void crossedLeaves(const Eval *e, const int *leaves, int n, Acc *acc)
 {
     if (e->fk)
-        facetRangeIn(e, first, count, shell, acc, true, true);
+        crossedLeavesIn(e, leaves, n, acc, true);
     else
-        facetRangeIn(e, first, count, shell, acc, true, false);
+        crossedLeavesIn(e, leaves, n, acc, false);
 }
 
 /* --------------------------------------------------------------- nodes */
@@ -603,10 +616,7 @@ static void walkWaves(const Eval *e, Acc *acc)
         }
     }
     if (np > 0) missingVertices(e, pending, np);
-    for (int i = 0; i < nleaf; i++) {
-        const fc_BvhNode *nd = &h->node[leaves[i]];
-        facetRangeWaves(e, nd->first, nd->count, nd->shell, acc);
-    }
+    crossedLeaves(e, leaves, nleaf, acc);
 }
 
 /* ---------------------------------------------------------- the entries */
