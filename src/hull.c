@@ -238,8 +238,9 @@ static int compareInt(const void *a, const void *b)
     return (x > y) - (x < y);
 }
 
-/* Each node's own vertices and each leaf's borrowed ones (hull.h). Vertices are numbered by first use in
- * leaf order, so a leaf's own ones are those above all earlier leaves'. */
+/* Each node's own vertices and each leaf's borrowed ones (hull.h).
+ * Vertices are numbered by first use in leaf order, so a leaf's own ones
+ * are those above all earlier leaves', and its borrowed ones those below. */
 static bool vertexRanges(fc_Hull *h)
 {
     const fc_Mesh *m = &h->mesh;
