@@ -1,3 +1,12 @@
+# Numbers in files, in decimal notation whatever the locale (numbers.c,
+# numbers.h): the model library's configuration and STL readers, and the C
+# master's inputs CSV, which links this library alone of src/ (PRIVATE: its
+# include directory, src/, for numbers.h, reaches no further; the FMI layer
+# never sees it).
+add_library(foilcat_numbers STATIC numbers.c)
+target_include_directories(foilcat_numbers INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(foilcat_numbers PUBLIC m)
+
 # The model library: knows nothing of FMI. Static and position-independent,
 # linked into the FMU (hidden there) and into the unit tests.
 add_library(foilcat_model STATIC
@@ -16,7 +25,6 @@ add_library(foilcat_model STATIC
   log.c
   mass.c
   model.c
-  numbers.c
   propulsion.c
   resistance.c
   rigidbody.c
@@ -42,7 +50,7 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$" AND NOT WIN32)
   set_source_files_properties(hydrokernel_avx2.c PROPERTIES COMPILE_OPTIONS "${FC_KERNEL_OPTIONS};-mavx2")
   set_source_files_properties(hydrostatics.c PROPERTIES COMPILE_DEFINITIONS FC_HAVE_AVX2_KERNEL)
 endif()
-target_link_libraries(foilcat_model PUBLIC LibXml2::LibXml2 fc_sundials m)
+target_link_libraries(foilcat_model PUBLIC LibXml2::LibXml2 fc_sundials m PRIVATE foilcat_numbers)
 
 # foilcat_model_internal: the library with its private headers (src/) on the
 # include path, for what reaches into the model's internals on purpose: the

@@ -2,9 +2,9 @@
  *
  * The file is a tree of groups whose leaves each hold one value with a `unit`
  * attribute. Every leaf of the schema below is required; an unknown element,
- * a duplicate, a missing or wrong unit, a malformed number or a value out of
- * range is an error naming the file, the line and the element. */
-#include <errno.h>
+ * a duplicate, an attribute other than a leaf's unit (and a table row's fn),
+ * a missing or wrong unit, a number not in decimal notation (numbers.h) or a
+ * value out of range is an error naming the file, the line and the element. */
 #include <limits.h>
 #include <stddef.h>
 #include <stdlib.h>
@@ -205,28 +205,67 @@ static bool hasElementChildren(xmlNode *node)
     return false;
 }
 
+static bool isXmlSpace(char c)
+{
+    return c == ' ' || c == '\t' || c == '\n' || c == '\r';
+}
+
+/* s without the XML white space around it: its start, its length in *len */
+static const char *trimmed(const char *s, size_t *len)
+{
+    while (isXmlSpace(*s)) s++;
+    size_t n = strlen(s);
+    while (n > 0 && isXmlSpace(s[n - 1])) n--;
+    *len = n;
+    return s;
+}
+
+/* The attributes the configuration defines: unit="..." on a value element
+ * and, on a row of the resistance table, fn="..."; none on a group (an
+ * element that holds elements: <yacht>, <rudder>, <environment>). Any other
+ * is a mistake that would otherwise go unread: scale="1000", a misspelt fn,
+ * <rudder chord="0.3"> for a <chord> element. `path` names the element as
+ * messages do ("" for the root). */
+static bool knownAttributes(LoadCtx *ctx, xmlNode *node, const char *path, bool value)
+{
+    for (xmlAttr *a = node->properties; a; a = a->next) {
+        const char *name = (const char *)a->name;
+        if (value && a->ns == NULL &&
+            (strcmp(name, "unit") == 0 || (ctx->numberOut && strcmp(name, "fn") == 0)))
+            continue;
+        const char *prefix = a->ns && a->ns->prefix ? (const char *)a->ns->prefix : "";
+        const char *colon = prefix[0] ? ":" : "";
+        const long line = (long)xmlGetLineNo(node);
+        if (value) {
+            fc_SetError(ctx->err, ctx->errSize, "%s:%ld: element <%s>: unknown attribute '%s%s%s' (only unit=\"...\"%s)",
+                        ctx->file, line, path, prefix, colon, name, ctx->numberOut ? " and fn=\"...\"" : "");
+            return false;
+        }
+        /* a value given as an attribute of its group: say where it belongs */
+        char child[256];
+        size_t index = 0;
+        int n = snprintf(child, sizeof child, "%s%s%s", path, path[0] ? "/" : "", name);
+        const bool isChild = !prefix[0] && n > 0 && (size_t)n < sizeof child &&
+                             (findLeaf(child, &index) != NULL || isGroup(child));
+        fc_SetError(ctx->err, ctx->errSize,
+                    "%s:%ld: element <%s>: unknown attribute '%s%s%s' (a group of elements takes no attributes%s%s%s)",
+                    ctx->file, line, path[0] ? path : "yacht", prefix, colon, name,
+                    isChild ? "; <" : "", isChild ? child : "", isChild ? "> is an element of its own" : "");
+        return false;
+    }
+    return true;
+}
+
 static bool parseLeaf(LoadCtx *ctx, xmlNode *node, const Leaf *leaf)
 {
     long line = xmlGetLineNo(node);
-    /* unit="..." and, on a table row, fn="...": any other attribute is a
-     * mistake (scale="1000", a misspelt fn) that would otherwise go unread */
-    for (xmlAttr *a = node->properties; a; a = a->next) {
-        const char *name = (const char *)a->name;
-        if (a->ns == NULL && (strcmp(name, "unit") == 0 || (ctx->numberOut && strcmp(name, "fn") == 0))) continue;
-        fc_SetError(ctx->err, ctx->errSize, "%s:%ld: element <%s>: unknown attribute '%s%s%s' (only unit=\"...\"%s)",
-                    ctx->file, line, leaf->path, a->ns && a->ns->prefix ? (const char *)a->ns->prefix : "",
-                    a->ns && a->ns->prefix ? ":" : "", name, ctx->numberOut ? " and fn=\"...\"" : "");
-        return false;
-    }
+    if (!knownAttributes(ctx, node, leaf->path, true)) return false;
     xmlChar *text = xmlNodeGetContent(node);
     xmlChar *unit = xmlGetProp(node, (const xmlChar *)"unit");
     bool ok = false;
-    const char *s = text ? (const char *)text : "";
-    while (*s == ' ' || *s == '\t' || *s == '\n' || *s == '\r') s++;
+    size_t len = 0;
+    const char *s = trimmed(text ? (const char *)text : "", &len);
     char value[FC_PATH_MAX];
-    size_t len = strlen(s);
-    while (len > 0 && (s[len - 1] == ' ' || s[len - 1] == '\t' || s[len - 1] == '\n' || s[len - 1] == '\r'))
-        len--;
     if (len >= sizeof value) { /* never cut silently: a shorter path or number would be another one */
         fc_SetError(ctx->err, ctx->errSize, "%s:%ld: element <%s>: value longer than %zu characters", ctx->file, line,
                     leaf->path, sizeof value - 1);
@@ -286,12 +325,11 @@ static bool parseLeaf(LoadCtx *ctx, xmlNode *node, const Leaf *leaf)
                     line, leaf->path, (const char *)unit, leaf->unit);
         goto done;
     }
-    size_t used = 0;
-    errno = 0;
-    double v = fc_ParseNumber(&ctx->num, value, len, &used);
-    if (value[0] == '\0' || used != len || errno == ERANGE || !isfinite(v)) {
-        fc_SetError(ctx->err, ctx->errSize, "%s:%ld: element <%s>: '%s' is not a finite number", ctx->file, line,
-                    leaf->path, value);
+    double v = 0.0;
+    const fc_NumberStatus read = fc_ReadNumber(&ctx->num, value, len, &v);
+    if (read != FC_NUMBER_OK) {
+        fc_SetError(ctx->err, ctx->errSize, "%s:%ld: element <%s>: '%s' %s", ctx->file, line, leaf->path, value,
+                    fc_NumberProblem(read));
         goto done;
     }
     v *= factor;
@@ -317,11 +355,19 @@ static bool parseTablePoint(LoadCtx *ctx, xmlNode *node, const Leaf *leaf)
     fc_HullForcesConfig *hf = &ctx->cfg->hullForces;
     xmlChar *fnText = xmlGetProp(node, (const xmlChar *)"fn");
     bool ok = false;
-    size_t used = 0, len = fnText ? strlen((const char *)fnText) : 0;
-    double fn = fnText ? fc_ParseNumber(&ctx->num, (const char *)fnText, len, &used) : NAN;
-    if (!fnText || used != len || len == 0 || !isfinite(fn) || fn <= 0.0) {
+    double fn = 0.0;
+    size_t len = 0;
+    const char *s = fnText ? trimmed((const char *)fnText, &len) : NULL;
+    const fc_NumberStatus read = s ? fc_ReadNumber(&ctx->num, s, len, &fn) : FC_NUMBER_MALFORMED;
+    if (!fnText) {
         fc_SetError(ctx->err, ctx->errSize, "%s:%ld: element <%s> needs a positive Froude number in fn=\"...\"",
                     ctx->file, line, leaf->path);
+    } else if (read != FC_NUMBER_OK) {
+        fc_SetError(ctx->err, ctx->errSize, "%s:%ld: element <%s>: fn '%.*s' %s", ctx->file, line, leaf->path,
+                    (int)len, s, fc_NumberProblem(read));
+    } else if (!(fn > 0.0)) {
+        fc_SetError(ctx->err, ctx->errSize, "%s:%ld: element <%s>: fn %g is not a positive Froude number", ctx->file,
+                    line, leaf->path, fn);
     } else if (hf->nResistance >= FC_MAX_TABLE) {
         fc_SetError(ctx->err, ctx->errSize, "%s:%ld: element <%s>: more than %d points", ctx->file, line, leaf->path,
                     FC_MAX_TABLE);
@@ -410,7 +456,7 @@ static bool walk(LoadCtx *ctx, xmlNode *parent, const char *prefix)
             ctx->line[index] = (long)xmlGetLineNo(node);
             if (!parseLeaf(ctx, node, leaf)) return false;
         } else if (!leaf && isGroup(path)) {
-            if (!walk(ctx, node, path)) return false;
+            if (!knownAttributes(ctx, node, path, false) || !walk(ctx, node, path)) return false;
         } else {
             fc_SetError(ctx->err, ctx->errSize, "%s:%ld: unknown element <%s>", ctx->file, (long)xmlGetLineNo(node),
                         path);
@@ -555,7 +601,7 @@ fc_Status fc_ConfigLoadMemory(const char *path, const char *text, size_t size, f
         fc_SetError(err, errSize, "%s:%ld: the root element must be <yacht>", path, root ? (long)xmlGetLineNo(root) : 1L);
         goto done;
     }
-    if (!walk(ctx, root, "")) goto done;
+    if (!knownAttributes(ctx, root, "", false) || !walk(ctx, root, "")) goto done;
     for (size_t i = 0; i < NLEAF; i++)
         if (!ctx->seen[i]) {
             fc_SetError(err, errSize, "%s:%ld: element <%s> is missing", path, presentLine(root, SCHEMA[i].path),

@@ -10,6 +10,7 @@
 #include <stdio.h>
 
 #include "foilcat/foilcat.h"
+#include "numbers.h"
 
 /* ------------------------------------------------------------ small algebra */
 
@@ -262,24 +263,8 @@ fc_Status fc_ConfigLoadMemory(const char *name, const char *text, size_t size, f
 
 /* ----------------------------------------------------------------- numbers */
 
-/* Numbers in files are read in the C notation (a decimal point) whatever
- * the locale of the process the model runs in (numbers.c): the locale's
- * decimal point, found once per file. */
-typedef struct {
-    char point[8];
-    size_t len;
-} fc_NumberFormat;
-
-/* The longest number read (longer ones are read in their first
- * FC_NUMBER_MAX characters, so *used stops short of their end). */
-#define FC_NUMBER_MAX 4200 /* more than a configuration value, FC_PATH_MAX */
-
-void fc_NumberFormatCurrent(fc_NumberFormat *f);
-
-/* strtod of the C locale on s[0, len): the value and, in *used, the
- * characters read (0: no number); errno as strtod sets it. s[len] must not
- * continue the number (a terminator or white space follows it). */
-double fc_ParseNumber(const fc_NumberFormat *f, const char *s, size_t len, size_t *used);
+/* Numbers in files are read in decimal notation (a decimal point) whatever
+ * the locale of the process the model runs in: numbers.h (fc_ReadNumber). */
 
 /* ---------------------------------------------------------------- messages */
 

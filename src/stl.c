@@ -6,8 +6,11 @@
  * outside ((v1 - v0) x (v2 - v0) outward).
  *
  * Pipeline (fc_MeshLoadSTL and fc_MeshFromArrays share it from step 2):
- *   1. read a triangle soup (9 coordinates per facet) from the file;
- *   2. reject NaN or Inf coordinates (facet number in the message);
+ *   1. read a triangle soup (9 coordinates per facet) from the file (an
+ *      ASCII file's numbers in decimal notation only, numbers.h: hexadecimal
+ *      notation, inf and nan refused at their line);
+ *   2. reject NaN or Inf coordinates (a binary file's; facet number in the
+ *      message);
  *   3. weld vertices with exactly equal coordinates (sort: O(n log n));
  *   4. drop degenerate facets (a repeated vertex after welding, or zero area)
  *      and count them; drop the vertices no facet uses any more;
@@ -883,19 +886,43 @@ static bool isKeyword(const Lexer *lx, const char *kw)
 static const char *const KEYWORDS[] = {"solid", "facet", "normal", "outer", "loop", "vertex", "endloop", "endfacet",
                                        "endsolid"};
 
+/* What a token that is not a number in decimal notation but looks like one
+ * is (numbers.h), named by its kind, never quoted; NULL for any other word. */
+static const char *refusedNumber(const Lexer *lx, fc_NumberStatus status)
+{
+    switch (status) {
+    case FC_NUMBER_HEXADECIMAL:
+        return "a number in hexadecimal notation (numbers are read in decimal notation only)";
+    case FC_NUMBER_NONFINITE: {
+        const char first = lx->tok[lx->tok[0] == '+' || lx->tok[0] == '-' ? 1 : 0];
+        return first == 'n' || first == 'N' ? "'nan', not a finite number" : "'inf', not a finite number";
+    }
+    case FC_NUMBER_RANGE:
+        return "a number beyond the range of a double";
+    case FC_NUMBER_TOO_LONG:
+        return "a number of more than FC_NUMBER_MAX (4200) characters";
+    default:
+        return NULL;
+    }
+}
+
 static void asciiError(const char *path, const Lexer *lx, const char *expected, char *err, size_t errSize)
 {
     const char *keyword = NULL;
     for (size_t i = 0; lx->tok && !keyword && i < sizeof KEYWORDS / sizeof KEYWORDS[0]; i++)
         if (isKeyword(lx, KEYWORDS[i])) keyword = KEYWORDS[i];
-    size_t used = 0;
-    bool number = lx->tok && (fc_ParseNumber(&lx->num, lx->tok, lx->len, &used), used == lx->len);
+    double v = 0.0;
+    const fc_NumberStatus number = lx->tok ? fc_ReadNumber(&lx->num, lx->tok, lx->len, &v) : FC_NUMBER_MALFORMED;
+    const char *refused = lx->tok ? refusedNumber(lx, number) : NULL;
     if (keyword)
         fc_SetError(err, errSize, "%s:%ld: malformed ASCII STL: expected %s, found the keyword '%s'", path,
                     lx->tokLine, expected, keyword);
-    else if (number)
+    else if (number == FC_NUMBER_OK)
         fc_SetError(err, errSize, "%s:%ld: malformed ASCII STL: expected %s, found a number", path, lx->tokLine,
                     expected);
+    else if (refused)
+        fc_SetError(err, errSize, "%s:%ld: malformed ASCII STL: expected %s, found %s", path, lx->tokLine, expected,
+                    refused);
     else if (lx->tok)
         fc_SetError(err, errSize, "%s:%ld: malformed ASCII STL: expected %s, found a word of %lu bytes that is not "
                     "an STL keyword", path, lx->tokLine, expected, (unsigned long)lx->len);
@@ -917,11 +944,7 @@ static bool expectKeyword(const char *path, Lexer *lx, const char *kw, char *err
 static bool expectNumber(const char *path, Lexer *lx, double *v, char *err, size_t errSize)
 {
     lexNext(lx);
-    if (lx->tok) {
-        size_t used = 0;
-        *v = fc_ParseNumber(&lx->num, lx->tok, lx->len, &used); /* stops at the white space after the token */
-        if (used == lx->len) return true;
-    }
+    if (lx->tok && fc_ReadNumber(&lx->num, lx->tok, lx->len, v) == FC_NUMBER_OK) return true;
     asciiError(path, lx, "a number", err, errSize);
     return false;
 }
@@ -1009,7 +1032,7 @@ fc_Status fc_MeshLoadSTLMemory(const char *name, const void *data, size_t size, 
         fc_SetError(err, errSize, "%s: no data", name);
         return FC_ERROR;
     }
-    /* the ASCII reader needs a terminator after the last number (strtod) */
+    /* loadBuffer reads a buffer followed by a NUL, as fc_ReadFile gives it */
     char *buf = malloc(size + 1);
     if (!buf) {
         fc_SetError(err, errSize, "%s: out of memory for %zu bytes", name, size);

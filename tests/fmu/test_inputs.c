@@ -124,6 +124,25 @@ int main(int argc, char **argv)
                  "inputs-test.csv:4: column 2 (a): 'x' is not a number");
     expect_error(&tc, dir, "time,a\n0,1\n1,\n", "inputs-test.csv:3: column 2 (a): '' is not a number");
     expect_error(&tc, dir, "time,a\n0,inf\n", "inputs-test.csv:2: column 2 (a): 'inf' is not a finite number");
+    /* decimal notation only (src/numbers.h): strtod would read these */
+    expect_error(&tc, dir, "time,a\n0,0x1p-2\n",
+                 "inputs-test.csv:2: column 2 (a): '0x1p-2' is in hexadecimal notation (numbers are read in decimal "
+                 "notation only");
+    expect_error(&tc, dir, "time,a\n0X1,1\n", "inputs-test.csv:2: column 1 (time): '0X1' is in hexadecimal notation");
+    expect_error(&tc, dir, "time,a\n0,1\n1,NaN\n", "inputs-test.csv:3: column 2 (a): 'NaN' is not a finite number");
+    expect_error(&tc, dir, "time,a\n0,-Infinity\n", "inputs-test.csv:2: column 2 (a): '-Infinity' is not a finite number");
+    expect_error(&tc, dir, "time,a\n0,1e999\n", "inputs-test.csv:2: column 2 (a): '1e999' is beyond the range of a double");
+    expect_error(&tc, dir, "time,a\n0,\v1\n", "inputs-test.csv:2: column 2 (a): '\v1' is not a number");
+    expect_error(&tc, dir, "time,a\n0,0,5\n", "inputs-test.csv:2: 3 fields, the header has 2");
+    /* every form of decimal notation is read */
+    if (read_text(dir, "time,a,b\n-1.,.5,+2\n1E-1,1.5e+0,-0.25\n", &in, err, sizeof err) != 0) {
+        printf("FAIL read: %s\n", err);
+        return 1;
+    }
+    CHECK_TRUE(&tc, in.n_rows == 2 && in.time[0] == -1.0 && in.values[0] == 0.5 && in.values[1] == 2.0 &&
+                        in.time[1] == 0.1 && in.values[2] == 1.5 && in.values[3] == -0.25,
+               "-1., .5, +2, 1E-1, 1.5e+0 and -0.25 read");
+    fcm_inputs_free(&in);
     expect_error(&tc, dir, "time,a\n0,1\n1,1,1\n", "inputs-test.csv:3: 3 fields, the header has 2");
     expect_error(&tc, dir, "time,a\n0,1\n2,1\n1,1\n",
                  "inputs-test.csv:4: column 1 (time): 1 is before the previous row's 2");

@@ -102,4 +102,4 @@ def test_decimal_comma_locale_reads_the_same(fmu_path, de_locale, tmp_path):
         r = run(fmu_path, str(comma_xml), where, de_locale, tmp_path)
         assert r["result"] is None, f"'0,22' accepted under {where}"
         assert r["tmp"] == str(tmp_path), f"fmpy's extraction would be left in {r['tmp']}"
-        assert any("<rudder/chord>: '0,22' is not a finite number" in m for m in r["messages"]), r["messages"]
+        assert any("<rudder/chord>: '0,22' is not a number" in m for m in r["messages"]), r["messages"]

@@ -559,6 +559,35 @@ def test_signal_while_a_row_is_recorded(fmu_path, tmp_path, monkeypatch):
     assert held == [0, 1] and sorted(int(r["case"]) for r in sw.read_table(out)) == held
 
 
+def test_summary_counts_in_words(fmu_path, tmp_path, monkeypatch, capsys):
+    """The runner's lines count in words: "1 case", never "1 cases" (a run of
+    one case; a sweep of two stopped after one and resumed). The cases are
+    faked: the wording is the runner's."""
+    stop_after = [None]
+
+    def fake_run_sweep(cases, fmu, scheduler, workers, ship_fmu, progress, on_row, *rest):
+        for c in cases:
+            on_row(c, dict(c, status="ok", error=""))
+            if stop_after[0] == c["case"]:
+                raise sw.Stopped(signal.SIGTERM)
+
+    monkeypatch.setattr(sw, "run_sweep", fake_run_sweep)
+    one = straight_sweep(tmp_path / "one.toml", [4.0], 1.0)
+    assert sw.main([str(one), "--fmu", fmu_path, "--no-progress"]) == 0
+    err = capsys.readouterr().err
+    assert ": 1 of 1 case, FMU " in err and "sweep: 1 case in " in err and "1 cases" not in err, err
+
+    two, out = straight_sweep(tmp_path / "two.toml", [4.0, 5.0], 1.0), tmp_path / "two.csv"
+    stop_after[0] = 0
+    assert sw.main([str(two), "--fmu", fmu_path, "--out", str(out), "--no-progress"]) == 143
+    err = capsys.readouterr().err
+    assert "sweep: 1 of 2 cases finished (1 ok)" in err, err
+    stop_after[0] = None
+    assert sw.main([str(two), "--fmu", fmu_path, "--out", str(out), "--no-progress", "--resume"]) == 0
+    err = capsys.readouterr().err
+    assert ": 1 case done, 1 to run" in err and "sweep: 2 cases in " in err and "1 cases" not in err, err
+
+
 def test_journal_read_back(tmp_path):
     """The journal in itself: its rows read back as written (NaN, lists,
     booleans), a last line cut short ignored (its case runs again), a line

@@ -1,5 +1,5 @@
 # Unit tests of the model library against independent results.
-set(FC_UNIT_TESTS test_frames test_mass test_dynamics test_config test_hydrostatics test_waves test_sea test_liftingsurface test_maneuvering test_foils test_flight test_sail test_mesh test_hostile_files test_mesh_overlap test_budget test_crew)
+set(FC_UNIT_TESTS test_frames test_mass test_dynamics test_config test_hydrostatics test_waves test_sea test_liftingsurface test_maneuvering test_foils test_flight test_sail test_mesh test_hostile_files test_mesh_overlap test_budget test_crew test_numbers)
 foreach(t ${FC_UNIT_TESTS})
   add_executable(${t} ${t}.c)
   target_link_libraries(${t} PRIVATE foilcat_model_internal fc_check)

@@ -125,6 +125,63 @@ int main(void)
                 2, true);
     const char *rowAttribute[] = {"<hullForces/resistance/point>", "unknown attribute 'fm'"};
     expectError(&c, base, "<point fn=", "<point fm=\"0.1\" fn=", rowAttribute, 2, true);
+    /* ... and so is any attribute of a group (an element that holds
+     * elements), the root's too: a value given as its group's attribute,
+     * <rudder chord="0.3">, would otherwise be read from the <chord> element
+     * below it with the attribute silently ignored */
+    const char *groupAttribute[] = {"element <rudder>: unknown attribute 'chord'", "takes no attributes",
+                                    "<rudder/chord> is an element of its own"};
+    expectError(&c, base, "<rudder>\n    <x unit", "<rudder chord=\"0.3\">\n    <x unit", groupAttribute, 3, true);
+    const char *nestedAttribute[] = {"element <rudder/section>: unknown attribute 'profile'", "takes no attributes"};
+    expectError(&c, base, "<section>", "<section profile=\"NACA0012\">", nestedAttribute, 2, true);
+    const char *envAttribute[] = {"element <environment>: unknown attribute 'units'"};
+    expectError(&c, base, "<environment>", "<environment units=\"SI\">", envAttribute, 1, true);
+    const char *tableAttribute[] = {"element <hullForces/resistance>: unknown attribute 'scale'"};
+    expectError(&c, base, "<resistance>", "<resistance scale=\"0.5\">", tableAttribute, 1, true);
+    const char *rootAttribute[] = {"element <yacht>: unknown attribute 'version'"};
+    expectError(&c, base, "<yacht>", "<yacht version=\"2\">", rootAttribute, 1, true);
+    const char *nsAttribute[] = {"element <mesh>: unknown attribute 'xml:lang'"};
+    expectError(&c, base, "<mesh>", "<mesh xml:lang=\"en\">", nsAttribute, 1, true);
+
+    /* numbers in decimal notation only: C's hexadecimal notation, inf and
+     * nan are refused, naming the element and the text (strtod reads them) */
+    const char *hex[] = {"<environment/gravity>", "'0x1.39p3' is in hexadecimal notation"};
+    expectError(&c, base, "<gravity unit=\"m/s2\">9.81</gravity>", "<gravity unit=\"m/s2\">0x1.39p3</gravity>", hex, 2,
+                true);
+    const char *infinite[] = {"<rudder/chord>", "'inf' is not a finite number"};
+    expectError(&c, base, "<chord unit=\"m\">0.22</chord>", "<chord unit=\"m\">inf</chord>", infinite, 2, true);
+    const char *infinity[] = {"<environment/waterDepth>", "'-Infinity' is not a finite number"};
+    expectError(&c, base, "<waterDepth unit=\"m\">0</waterDepth>", "<waterDepth unit=\"m\">-Infinity</waterDepth>",
+                infinity, 2, true);
+    const char *beyond[] = {"<environment/waterDepth>", "'1e999' is beyond the range of a double"};
+    expectError(&c, base, "<waterDepth unit=\"m\">0</waterDepth>", "<waterDepth unit=\"m\">1e999</waterDepth>", beyond,
+                2, true);
+    const char *fnHex[] = {"<hullForces/resistance/point>", "fn '0x1.8p-2' is in hexadecimal notation"};
+    expectError(&c, base, "<point fn=\"0.18\"", "<point fn=\"0x1.8p-2\"", fnHex, 2, true);
+    const char *fnNan[] = {"<hullForces/resistance/point>", "fn 'NaN' is not a finite number"};
+    expectError(&c, base, "<point fn=\"0.24\"", "<point fn=\"NaN\"", fnNan, 2, true);
+    const char *fnNegative[] = {"<hullForces/resistance/point>", "fn -0.18 is not a positive Froude number"};
+    expectError(&c, base, "<point fn=\"0.18\"", "<point fn=\"-0.18\"", fnNegative, 2, true);
+    /* decimal forms are read, and white space around a Froude number is
+     * ignored as around a value */
+    {
+        char *text = replaced(base, "<gravity unit=\"m/s2\">9.81</gravity>", "<gravity unit=\"m/s2\">+981e-2</gravity>");
+        char *again = text ? replaced(text, "<point fn=\"0.18\"", "<point fn=\" 0.18\t\"") : NULL;
+        char *third = again ? replaced(again, "<chord unit=\"m\">0.22</chord>", "<chord unit=\"m\">.22</chord>") : NULL;
+        fc_Config mine;
+        CHECK_TRUE(&c, third && fc_ConfigLoadMemory("forms.xml", third, strlen(third), &mine, err, sizeof err) == FC_OK,
+                   "+981e-2, fn=\" 0.18\\t\" and .22 are read: %s", err);
+        if (third) {
+            CHECK_TRUE(&c, mine.env.gravity == 9.81 && mine.rudder.chord == 0.22 &&
+                               mine.hullForces.resistanceFn[0] == 0.18 &&
+                               mine.hullForces.nResistance == cfg.hullForces.nResistance &&
+                               mine.hullForces.resistanceCT[0] == cfg.hullForces.resistanceCT[0],
+                       "the values of the shipped file's 9.81, 0.22 and fn 0.18");
+        }
+        free(third);
+        free(again);
+        free(text);
+    }
     /* a fractional count of strips: the element, its line and the value */
     const char *strips[] = {"<rudder/strips>", "8.5 is not a whole number"};
     expectError(&c, base, "<strips unit=\"1\">8</strips>", "<strips unit=\"1\">8.5</strips>", strips, 2, true);
@@ -144,9 +201,10 @@ int main(void)
                 true);
     const char *nounit[] = {"<environment/gravity>", "no unit"};
     expectError(&c, base, "<gravity unit=\"m/s2\">9.81</gravity>", "<gravity>9.81</gravity>", nounit, 2, true);
-    const char *nan[] = {"<environment/gravity>", "not a finite number"};
-    expectError(&c, base, "<gravity unit=\"m/s2\">9.81</gravity>", "<gravity unit=\"m/s2\">9.8x1</gravity>", nan, 2,
-                true);
+    const char *notNumber[] = {"<environment/gravity>", "'9.8x1' is not a number"};
+    expectError(&c, base, "<gravity unit=\"m/s2\">9.81</gravity>", "<gravity unit=\"m/s2\">9.8x1</gravity>", notNumber,
+                2, true);
+    const char *nan[] = {"<environment/gravity>", "'nan' is not a finite number"};
     expectError(&c, base, "<gravity unit=\"m/s2\">9.81</gravity>", "<gravity unit=\"m/s2\">nan</gravity>", nan, 2,
                 true);
     const char *twice[] = {"<environment/gravity>", "twice"};

@@ -158,6 +158,29 @@ static void testCube(fc_TestCounts *c)
     CHECK_TRUE(c, fc_MeshLoadSTL("mesh_cube_ascii.stl", &b, err, sizeof err) == FC_OK, "%s", err);
     CHECK_TRUE(c, fc_MeshLoadSTL("mesh_cube_binary.stl", &d, err, sizeof err) == FC_OK, "%s", err);
     CHECK_TRUE(c, sameMesh(&a, &b), "ASCII cube differs from the arrays");
+    /* every form of decimal notation: signs, a point without digits on one
+     * side, exponents in either case (the unit cube's 0 and 1) */
+    {
+        static const char *const forms[2][6] = {{"0", "+0", ".0", "0.", "0.e5", "+0.0E-3"},
+                                                {"1", "+1.", "1.000", "10e-1", ".1E1", "1e+0"}};
+        FILE *f = fopen("mesh_cube_forms.stl", "w");
+        if (!f) exit(2);
+        fprintf(f, "solid forms\n");
+        int k = 0;
+        for (int t = 0; t < s.n; t++) {
+            fprintf(f, "facet normal 0 0 0\nouter loop\n");
+            for (int j = 0; j < 3; j++, k++)
+                fprintf(f, "vertex %s %s %s\n", forms[s.v[t][3 * j] != 0.0][k % 6],
+                        forms[s.v[t][3 * j + 1] != 0.0][(k + 1) % 6], forms[s.v[t][3 * j + 2] != 0.0][(k + 2) % 6]);
+            fprintf(f, "endloop\nendfacet\n");
+        }
+        fprintf(f, "endsolid forms\n");
+        fclose(f);
+        fc_Mesh forms2;
+        CHECK_TRUE(c, fc_MeshLoadSTL("mesh_cube_forms.stl", &forms2, err, sizeof err) == FC_OK, "%s", err);
+        CHECK_TRUE(c, sameMesh(&a, &forms2), "the cube in every decimal form differs from the arrays");
+        fc_MeshFree(&forms2);
+    }
     CHECK_TRUE(c, sameMesh(&a, &d), "binary cube differs from the arrays");
     CHECK_TRUE(c, fc_MeshWriteSTL("mesh_cube_written.stl", &a, "foilcat test cube", err, sizeof err) == FC_OK,
                "%s", err);
@@ -282,10 +305,30 @@ static void testFailures(fc_TestCounts *c)
     writeBytes("mesh_nofacets.stl", none, strlen(none));
     expectFailure(c, "mesh_nofacets.stl", "no facets", NULL);
 
+    /* numbers in decimal notation only (src/numbers.h): strtod would read
+     * C's hexadecimal notation, inf and nan; each is refused at its line,
+     * named by its kind, never quoted (the normals, ignored, too) */
+    const char *hexVertex = "solid x\nfacet normal 0 0 1\n outer loop\n  vertex 0 0 0\n  vertex 0x1p0 0 0\n";
+    writeBytes("mesh_hex.stl", hexVertex, strlen(hexVertex));
+    expectFailure(c, "mesh_hex.stl", "mesh_hex.stl:5: malformed ASCII STL: expected a number, found a number in "
+                  "hexadecimal notation", NULL);
+    const char *infNormal = "solid x\nfacet normal -Inf 0 1\n outer loop\n";
+    writeBytes("mesh_infnormal.stl", infNormal, strlen(infNormal));
+    expectFailure(c, "mesh_infnormal.stl", "mesh_infnormal.stl:2:", "found 'inf', not a finite number");
+    const char *beyond = "solid x\nfacet normal 0 0 1\n outer loop\n  vertex 0 0 0\n  vertex 1 0 0\n  vertex 0 1e999 0\n";
+    writeBytes("mesh_beyond.stl", beyond, strlen(beyond));
+    expectFailure(c, "mesh_beyond.stl", "mesh_beyond.stl:6:", "found a number beyond the range of a double");
+    {
+        fc_Mesh m;
+        char err[FC_MESSAGE_MAX] = "";
+        fc_MeshLoadSTL("mesh_hex.stl", &m, err, sizeof err);
+        CHECK_TRUE(c, strstr(err, "0x1p0") == NULL, "the file's text is not quoted: %s", err);
+        fc_MeshFree(&m);
+    }
     Soup n = s;
-    n.v[2][4] = NAN; /* facet 3, vertex 2 */
+    n.v[2][4] = NAN; /* facet 3, vertex 2: line 19 of writeAscii's file, 7 lines a facet */
     writeAscii("mesh_nan.stl", &n);
-    expectFailure(c, "mesh_nan.stl", "facet 3", "NaN or Inf");
+    expectFailure(c, "mesh_nan.stl", "mesh_nan.stl:19:", "found 'nan', not a finite number");
     n = s;
     n.v[1][8] = INFINITY; /* facet 2, vertex 3 */
     writeBinary("mesh_inf.stl", &n, 12, 0);

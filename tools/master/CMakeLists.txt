@@ -9,6 +9,7 @@ target_link_libraries(fcm_metrics PUBLIC m)
 add_library(fcm_inputs STATIC inputs.c)
 target_include_directories(fcm_inputs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fcm_inputs PUBLIC fcm_import)  # fcm_seterr
+target_link_libraries(fcm_inputs PRIVATE foilcat_numbers)  # its numbers read as the model's files' are
 
 # The IMO criteria table, docs/imo-criteria.csv, compiled in (imo.c).
 set(FC_IMO_CSV ${PROJECT_SOURCE_DIR}/docs/imo-criteria.csv)

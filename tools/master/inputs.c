@@ -2,9 +2,9 @@
 #include "inputs.h"
 #include "fmi_import.h" /* fcm_seterr */
 #include "fmi_os.h"     /* fcm_os_getline */
+#include "numbers.h"    /* fc_ReadNumber: the numbers read as the model reads its files' */
 
 #include <errno.h>
-#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -126,19 +126,6 @@ static size_t fcm_split(char *line, char **fields, size_t max)
     return n;
 }
 
-/* A finite number filling the whole field. */
-static int fcm_field_number(const char *s, double *v)
-{
-    if (*s == '\0') return -1;
-    char *end = NULL;
-    errno = 0;
-    double d = strtod(s, &end);
-    if (end == s || *end != '\0') return -1;
-    if (errno == ERANGE || !isfinite(d)) return -2;
-    *v = d;
-    return 0;
-}
-
 static int fcm_blank(const char *s)
 {
     for (; *s != '\0'; s++)
@@ -158,6 +145,8 @@ int fcm_inputs_read(const char *path, fcm_inputs *in, char *err, size_t errlen)
     char **fields = NULL;
     size_t n_fields = 0; /* of the header: 1 + n_cols */
     int header_seen = 0, repeats = 0;
+    fc_NumberFormat number; /* decimal notation, whatever the locale of the process */
+    fc_NumberFormatCurrent(&number);
     in->path = strdup(path);
     if (in->path == NULL) {
         fcm_seterr(err, errlen, "%s: out of memory", path);
@@ -260,11 +249,11 @@ int fcm_inputs_read(const char *path, fcm_inputs *in, char *err, size_t errlen)
         size_t r = in->n_rows;
         for (size_t k = 0; k < n_fields; k++) {
             double v = 0.0;
-            int bad = fcm_field_number(fields[k], &v);
+            const fc_NumberStatus read = fc_ReadNumber(&number, fields[k], strlen(fields[k]), &v);
             const char *name = k == 0 ? "time" : in->names[k - 1];
-            if (bad != 0) {
-                fcm_seterr(err, errlen, "%s:%zu: column %zu (%s): '%s' is not a %snumber",
-                               path, lineno, k + 1, name, fields[k], bad == -2 ? "finite " : "");
+            if (read != FC_NUMBER_OK) {
+                fcm_seterr(err, errlen, "%s:%zu: column %zu (%s): '%s' %s", path, lineno, k + 1, name, fields[k],
+                           fc_NumberProblem(read));
                 goto done;
             }
             if (k == 0) in->time[r] = v;

@@ -37,6 +37,7 @@ import tempfile
 from . import configuration
 from .files import read_rows, to_jsonable
 from .paths import ROOT, default_fmu, default_master
+from .tables import counted
 
 REFERENCE = ROOT / "tests" / "reference"
 
@@ -315,7 +316,7 @@ def check(groups, master=None, fmu=None, config=None):
                 f"(rel {ref['tolerance']['rel']:g}, abs {ref['tolerance']['abs']:g}):")
             show(diffs)
         else:
-            say(f"reference: {g}: {len(new)} cases as pinned")
+            say(f"reference: {g}: {counted(len(new), 'case')} as pinned")
     if bad:
         say("reference: a deliberate change of the physics updates them with "
             "`.venv/bin/foilcat-analysis reference update` in the same commit, saying why")

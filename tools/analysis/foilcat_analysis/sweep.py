@@ -86,6 +86,7 @@ from . import fmpy_driver as drv
 from . import metrics as mv
 from .files import replaced, sync_folder
 from .paths import default_fmu
+from .tables import counted
 
 NAN = float("nan")
 MANEUVERS = ("turning-circle", "zigzag", "straight", "polar")
@@ -979,7 +980,7 @@ def main(argv=None):
                 c["set"] = [(n, x) for n, x in c["set"] if n != name] + [(name, v)]
     if not cases:
         return fail(f"{a.sweep}: no case left after --filter")
-    print(f"sweep: {sweep['title']}: {len(cases)} of {len(sweep['cases'])} cases, FMU "
+    print(f"sweep: {sweep['title']}: {len(cases)} of {counted(len(sweep['cases']), 'case')}, FMU "
           f"{sweep['fmu']}", file=sys.stderr)
     if a.dry_run:
         for c in cases:
@@ -1013,7 +1014,7 @@ def _run(a, sweep, cases, fail):
             else:
                 rows.append(dict(row, case=c["case"]))
         if a.resume:
-            print(f"sweep: resumed from {journal.path}: {len(rows)} cases done, "
+            print(f"sweep: resumed from {journal.path}: {counted(len(rows), 'case')} done, "
                   f"{len(todo)} to run", file=sys.stderr)
 
     # A signal between the journal's line and the row kept here would leave
@@ -1093,7 +1094,7 @@ def _keep(a, journal, rows, n_cases, code, why, t0):
     if code == EXIT_OK:
         if journal is not None:
             journal.remove()
-        print(f"sweep: {len(rows)} cases in {time.monotonic() - t0:.1f} s: {summary}"
+        print(f"sweep: {counted(len(rows), 'case')} in {time.monotonic() - t0:.1f} s: {summary}"
               + (f"; table {a.out}" if a.out else ""), file=sys.stderr)
         return EXIT_OK
     if journal is not None:
@@ -1104,6 +1105,6 @@ def _keep(a, journal, rows, n_cases, code, why, t0):
             if journal is not None else "on standard output")
     again = (f"; the same command with --resume runs the other {n_cases - len(rows)}"
              if journal is not None else "")
-    print(f"sweep: {len(rows)} of {n_cases} cases finished ({summary}), {kept}{again}",
+    print(f"sweep: {len(rows)} of {counted(n_cases, 'case')} finished ({summary}), {kept}{again}",
           file=sys.stderr)
     return code

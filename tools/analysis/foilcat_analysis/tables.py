@@ -67,6 +67,11 @@ METRICS = {
 }
 
 
+def counted(n, noun):
+    """A count and its noun in words: "1 case", "0 cases", "48 cases"."""
+    return f"{n} {noun}" if n == 1 else f"{n} {noun}s"
+
+
 def fmt(v, spec=".4g"):
     """A value as a table cell: NaN and None "n/a", booleans yes/no, integers
     as they are, floats by `spec`, lists and dicts as JSON."""
