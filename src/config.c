@@ -237,8 +237,9 @@ static bool knownAttributes(LoadCtx *ctx, xmlNode *node, const char *path, bool 
         const char *colon = prefix[0] ? ":" : "";
         const long line = (long)xmlGetLineNo(node);
         if (value) {
-            fc_SetError(ctx->err, ctx->errSize, "%s:%ld: element <%s>: unknown attribute '%s%s%s' (only unit=\"...\"%s)",
-                        ctx->file, line, path, prefix, colon, name, ctx->numberOut ? " and fn=\"...\"" : "");
+            fc_SetError(ctx->err, ctx->errSize,
+                        "%s:%ld: element <%s>: unknown attribute '%s%s%s' (only unit=\"...\"%s)", ctx->file, line,
+                        path, prefix, colon, name, ctx->numberOut ? " and fn=\"...\"" : "");
             return false;
         }
         /* a value given as an attribute of its group: say where it belongs */

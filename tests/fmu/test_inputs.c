@@ -130,8 +130,10 @@ int main(int argc, char **argv)
                  "notation only");
     expect_error(&tc, dir, "time,a\n0X1,1\n", "inputs-test.csv:2: column 1 (time): '0X1' is in hexadecimal notation");
     expect_error(&tc, dir, "time,a\n0,1\n1,NaN\n", "inputs-test.csv:3: column 2 (a): 'NaN' is not a finite number");
-    expect_error(&tc, dir, "time,a\n0,-Infinity\n", "inputs-test.csv:2: column 2 (a): '-Infinity' is not a finite number");
-    expect_error(&tc, dir, "time,a\n0,1e999\n", "inputs-test.csv:2: column 2 (a): '1e999' is beyond the range of a double");
+    expect_error(&tc, dir, "time,a\n0,-Infinity\n",
+                 "inputs-test.csv:2: column 2 (a): '-Infinity' is not a finite number");
+    expect_error(&tc, dir, "time,a\n0,1e999\n",
+                 "inputs-test.csv:2: column 2 (a): '1e999' is beyond the range of a double");
     expect_error(&tc, dir, "time,a\n0,\v1\n", "inputs-test.csv:2: column 2 (a): '\v1' is not a number");
     expect_error(&tc, dir, "time,a\n0,0,5\n", "inputs-test.csv:2: 3 fields, the header has 2");
     /* every form of decimal notation is read */

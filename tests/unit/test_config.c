@@ -165,7 +165,8 @@ int main(void)
     /* decimal forms are read, and white space around a Froude number is
      * ignored as around a value */
     {
-        char *text = replaced(base, "<gravity unit=\"m/s2\">9.81</gravity>", "<gravity unit=\"m/s2\">+981e-2</gravity>");
+        char *text =
+            replaced(base, "<gravity unit=\"m/s2\">9.81</gravity>", "<gravity unit=\"m/s2\">+981e-2</gravity>");
         char *again = text ? replaced(text, "<point fn=\"0.18\"", "<point fn=\" 0.18\t\"") : NULL;
         char *third = again ? replaced(again, "<chord unit=\"m\">0.22</chord>", "<chord unit=\"m\">.22</chord>") : NULL;
         fc_Config mine;

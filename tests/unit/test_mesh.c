@@ -132,6 +132,14 @@ static void expectFailure(fc_TestCounts *c, const char *path, const char *word1,
     fc_MeshFree(&m);
 }
 
+/* Writes `text` to `path`, then expects its failure as expectFailure does. */
+static void expectTextFailure(fc_TestCounts *c, const char *path, const char *text, const char *word1,
+                              const char *word2)
+{
+    writeBytes(path, text, strlen(text));
+    expectFailure(c, path, word1, word2);
+}
+
 static double seconds(void)
 {
     struct timespec ts;
@@ -289,35 +297,31 @@ static void testFailures(fc_TestCounts *c)
                       "  endloop\n"
                       "endfacet\n"
                       "endsolid x\n";
-    writeBytes("mesh_malformed.stl", bad, strlen(bad));
-    expectFailure(c, "mesh_malformed.stl", "mesh_malformed.stl:6:", "malformed ASCII");
+    expectTextFailure(c, "mesh_malformed.stl", bad, "mesh_malformed.stl:6:", "malformed ASCII");
     const char *bad2 = "solid x\nfacet normal 0 0 1\n outer loop\n  vertex 0 0 0\n  vertex 1 0 0\n  vertex 0 1 0\n"
                        " endloop\nendfacet\nendsolid x\ngarbage\n";
-    writeBytes("mesh_trailing.stl", bad2, strlen(bad2));
-    expectFailure(c, "mesh_trailing.stl", "mesh_trailing.stl:10:", "malformed ASCII");
+    expectTextFailure(c, "mesh_trailing.stl", bad2, "mesh_trailing.stl:10:", "malformed ASCII");
     const char *bad3 = "solid x\nfacet normal 0 0 1\n outer loop\n  vertex 0 0 0x\n";
-    writeBytes("mesh_badnumber.stl", bad3, strlen(bad3));
-    expectFailure(c, "mesh_badnumber.stl", "mesh_badnumber.stl:4:", "a number");
+    expectTextFailure(c, "mesh_badnumber.stl", bad3, "mesh_badnumber.stl:4:", "a number");
     const char *notstl = "hello world\n";
-    writeBytes("mesh_notstl.stl", notstl, strlen(notstl));
-    expectFailure(c, "mesh_notstl.stl", "mesh_notstl.stl:1:", "'solid'");
+    expectTextFailure(c, "mesh_notstl.stl", notstl, "mesh_notstl.stl:1:", "'solid'");
     const char *none = "solid nothing\nendsolid nothing\n";
-    writeBytes("mesh_nofacets.stl", none, strlen(none));
-    expectFailure(c, "mesh_nofacets.stl", "no facets", NULL);
+    expectTextFailure(c, "mesh_nofacets.stl", none, "no facets", NULL);
 
     /* numbers in decimal notation only (src/numbers.h): strtod would read
      * C's hexadecimal notation, inf and nan; each is refused at its line,
      * named by its kind, never quoted (the normals, ignored, too) */
     const char *hexVertex = "solid x\nfacet normal 0 0 1\n outer loop\n  vertex 0 0 0\n  vertex 0x1p0 0 0\n";
-    writeBytes("mesh_hex.stl", hexVertex, strlen(hexVertex));
-    expectFailure(c, "mesh_hex.stl", "mesh_hex.stl:5: malformed ASCII STL: expected a number, found a number in "
-                  "hexadecimal notation", NULL);
+    expectTextFailure(c, "mesh_hex.stl", hexVertex,
+                      "mesh_hex.stl:5: malformed ASCII STL: expected a number, found a number in hexadecimal notation",
+                      NULL);
     const char *infNormal = "solid x\nfacet normal -Inf 0 1\n outer loop\n";
-    writeBytes("mesh_infnormal.stl", infNormal, strlen(infNormal));
-    expectFailure(c, "mesh_infnormal.stl", "mesh_infnormal.stl:2:", "found 'inf', not a finite number");
-    const char *beyond = "solid x\nfacet normal 0 0 1\n outer loop\n  vertex 0 0 0\n  vertex 1 0 0\n  vertex 0 1e999 0\n";
-    writeBytes("mesh_beyond.stl", beyond, strlen(beyond));
-    expectFailure(c, "mesh_beyond.stl", "mesh_beyond.stl:6:", "found a number beyond the range of a double");
+    expectTextFailure(c, "mesh_infnormal.stl", infNormal, "mesh_infnormal.stl:2:",
+                      "found 'inf', not a finite number");
+    const char *beyond =
+        "solid x\nfacet normal 0 0 1\n outer loop\n  vertex 0 0 0\n  vertex 1 0 0\n  vertex 0 1e999 0\n";
+    expectTextFailure(c, "mesh_beyond.stl", beyond, "mesh_beyond.stl:6:",
+                      "found a number beyond the range of a double");
     {
         fc_Mesh m;
         char err[FC_MESSAGE_MAX] = "";
