@@ -132,6 +132,14 @@ static void expectFailure(fc_TestCounts *c, const char *path, const char *word1,
     fc_MeshFree(&m);
 }
 
+/* Writes `text` to `path`, then expects its failure as expectFailure does. */
+static void expectTextFailure(fc_TestCounts *c, const char *path, const char *text, const char *word1,
+                              const char *word2)
+{
+    writeBytes(path, text, strlen(text));
+    expectFailure(c, path, word1, word2);
+}
+
 static double seconds(void)
 {
     struct timespec ts;
@@ -158,6 +166,29 @@ static void testCube(fc_TestCounts *c)
     CHECK_TRUE(c, fc_MeshLoadSTL("mesh_cube_ascii.stl", &b, err, sizeof err) == FC_OK, "%s", err);
     CHECK_TRUE(c, fc_MeshLoadSTL("mesh_cube_binary.stl", &d, err, sizeof err) == FC_OK, "%s", err);
     CHECK_TRUE(c, sameMesh(&a, &b), "ASCII cube differs from the arrays");
+    /* every form of decimal notation: signs, a point without digits on one
+     * side, exponents in either case (the unit cube's 0 and 1) */
+    {
+        static const char *const forms[2][6] = {{"0", "+0", ".0", "0.", "0.e5", "+0.0E-3"},
+                                                {"1", "+1.", "1.000", "10e-1", ".1E1", "1e+0"}};
+        FILE *f = fopen("mesh_cube_forms.stl", "w");
+        if (!f) exit(2);
+        fprintf(f, "solid forms\n");
+        int k = 0;
+        for (int t = 0; t < s.n; t++) {
+            fprintf(f, "facet normal 0 0 0\nouter loop\n");
+            for (int j = 0; j < 3; j++, k++)
+                fprintf(f, "vertex %s %s %s\n", forms[s.v[t][3 * j] != 0.0][k % 6],
+                        forms[s.v[t][3 * j + 1] != 0.0][(k + 1) % 6], forms[s.v[t][3 * j + 2] != 0.0][(k + 2) % 6]);
+            fprintf(f, "endloop\nendfacet\n");
+        }
+        fprintf(f, "endsolid forms\n");
+        fclose(f);
+        fc_Mesh forms2;
+        CHECK_TRUE(c, fc_MeshLoadSTL("mesh_cube_forms.stl", &forms2, err, sizeof err) == FC_OK, "%s", err);
+        CHECK_TRUE(c, sameMesh(&a, &forms2), "the cube in every decimal form differs from the arrays");
+        fc_MeshFree(&forms2);
+    }
     CHECK_TRUE(c, sameMesh(&a, &d), "binary cube differs from the arrays");
     CHECK_TRUE(c, fc_MeshWriteSTL("mesh_cube_written.stl", &a, "foilcat test cube", err, sizeof err) == FC_OK,
                "%s", err);
@@ -266,26 +297,42 @@ static void testFailures(fc_TestCounts *c)
                       "  endloop\n"
                       "endfacet\n"
                       "endsolid x\n";
-    writeBytes("mesh_malformed.stl", bad, strlen(bad));
-    expectFailure(c, "mesh_malformed.stl", "mesh_malformed.stl:6:", "malformed ASCII");
+    expectTextFailure(c, "mesh_malformed.stl", bad, "mesh_malformed.stl:6:", "malformed ASCII");
     const char *bad2 = "solid x\nfacet normal 0 0 1\n outer loop\n  vertex 0 0 0\n  vertex 1 0 0\n  vertex 0 1 0\n"
                        " endloop\nendfacet\nendsolid x\ngarbage\n";
-    writeBytes("mesh_trailing.stl", bad2, strlen(bad2));
-    expectFailure(c, "mesh_trailing.stl", "mesh_trailing.stl:10:", "malformed ASCII");
+    expectTextFailure(c, "mesh_trailing.stl", bad2, "mesh_trailing.stl:10:", "malformed ASCII");
     const char *bad3 = "solid x\nfacet normal 0 0 1\n outer loop\n  vertex 0 0 0x\n";
-    writeBytes("mesh_badnumber.stl", bad3, strlen(bad3));
-    expectFailure(c, "mesh_badnumber.stl", "mesh_badnumber.stl:4:", "a number");
+    expectTextFailure(c, "mesh_badnumber.stl", bad3, "mesh_badnumber.stl:4:", "a number");
     const char *notstl = "hello world\n";
-    writeBytes("mesh_notstl.stl", notstl, strlen(notstl));
-    expectFailure(c, "mesh_notstl.stl", "mesh_notstl.stl:1:", "'solid'");
+    expectTextFailure(c, "mesh_notstl.stl", notstl, "mesh_notstl.stl:1:", "'solid'");
     const char *none = "solid nothing\nendsolid nothing\n";
-    writeBytes("mesh_nofacets.stl", none, strlen(none));
-    expectFailure(c, "mesh_nofacets.stl", "no facets", NULL);
+    expectTextFailure(c, "mesh_nofacets.stl", none, "no facets", NULL);
 
+    /* numbers in decimal notation only (src/numbers.h): strtod would read
+     * C's hexadecimal notation, inf and nan; each is refused at its line,
+     * named by its kind, never quoted (the normals, ignored, too) */
+    const char *hexVertex = "solid x\nfacet normal 0 0 1\n outer loop\n  vertex 0 0 0\n  vertex 0x1p0 0 0\n";
+    expectTextFailure(c, "mesh_hex.stl", hexVertex,
+                      "mesh_hex.stl:5: malformed ASCII STL: expected a number, found a number in hexadecimal notation",
+                      NULL);
+    const char *infNormal = "solid x\nfacet normal -Inf 0 1\n outer loop\n";
+    expectTextFailure(c, "mesh_infnormal.stl", infNormal, "mesh_infnormal.stl:2:",
+                      "found 'inf', not a finite number");
+    const char *beyond =
+        "solid x\nfacet normal 0 0 1\n outer loop\n  vertex 0 0 0\n  vertex 1 0 0\n  vertex 0 1e999 0\n";
+    expectTextFailure(c, "mesh_beyond.stl", beyond, "mesh_beyond.stl:6:",
+                      "found a number beyond the range of a double");
+    {
+        fc_Mesh m;
+        char err[FC_MESSAGE_MAX] = "";
+        fc_MeshLoadSTL("mesh_hex.stl", &m, err, sizeof err);
+        CHECK_TRUE(c, strstr(err, "0x1p0") == NULL, "the file's text is not quoted: %s", err);
+        fc_MeshFree(&m);
+    }
     Soup n = s;
-    n.v[2][4] = NAN; /* facet 3, vertex 2 */
+    n.v[2][4] = NAN; /* facet 3, vertex 2: line 19 of writeAscii's file, 7 lines a facet */
     writeAscii("mesh_nan.stl", &n);
-    expectFailure(c, "mesh_nan.stl", "facet 3", "NaN or Inf");
+    expectFailure(c, "mesh_nan.stl", "mesh_nan.stl:19:", "found 'nan', not a finite number");
     n = s;
     n.v[1][8] = INFINITY; /* facet 2, vertex 3 */
     writeBinary("mesh_inf.stl", &n, 12, 0);
