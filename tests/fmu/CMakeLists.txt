@@ -124,6 +124,19 @@ fc_cli_test(set_output --fail "speed.*fmi2Error"
   -- ${FOILCAT} straight --stop-time 1 --set speed=3)
 fc_cli_test(set_bad_value --fail "not a valid Integer"
   -- ${FOILCAT} straight --stop-time 1 --set solver=abc)
+# numbers on the command line as in the files: decimal notation, finite
+fc_cli_test(set_real_nan --fail "value 'nan' for variable 'initial\\.heading' is not a valid Real: it is not a finite number"
+  -- ${FOILCAT} straight --stop-time 1 --set initial.heading=nan)
+fc_cli_test(set_real_hex --fail "value '0x1p-3' for variable 'initial\\.heading' is not a valid Real: it is in hexadecimal notation"
+  -- ${FOILCAT} straight --stop-time 1 --set initial.heading=0x1p-3)
+fc_cli_test(set_real_decimal_forms --json-range speed_mean:4.4:4.6
+  -- ${FOILCAT} straight --stop-time 2 --speed 45e-1 --set initial.heading=.5 --json)
+fc_cli_test(speed_inf --fail "--speed expects a finite number in decimal notation: 'inf' is not a finite number"
+  -- ${FOILCAT} straight --speed inf)
+fc_cli_test(speed_hex --fail "--speed expects a finite number in decimal notation: '0x1p2' is in hexadecimal notation"
+  -- ${FOILCAT} straight --speed 0x1p2)
+fc_cli_test(speed_out_of_range --fail "--speed expects a finite number in decimal notation: '5e999' is beyond the range of a double"
+  -- ${FOILCAT} straight --speed 5e999)
 fc_cli_test(fmu_missing --fail "nonexistent-dir/none\\.fmu"
   -- ${FOILCAT} straight --fmu ${CMAKE_CURRENT_BINARY_DIR}/nonexistent-dir/none.fmu)
 fc_cli_test(fmu_not_zip --fail "zip"
@@ -196,7 +209,7 @@ fc_cli_test(zigzag_starboard_first_json
   --json-range rudder_deg:-20:-20 --json-range first_overshoot:0.1:90
   --json-range second_overshoot:0.1:90 --json-range imo_first_overshoot_max:25:25
   -- ${FOILCAT} zigzag --rudder -20 --json)
-fc_cli_test(turning_bad_rudder_text --fail "--rudder expects a finite number, got 'abc'"
+fc_cli_test(turning_bad_rudder_text --fail "--rudder expects a finite number in decimal notation: 'abc' is not a number"
   -- ${FOILCAT} turning-circle --rudder abc)
 fc_cli_test(turning_bad_rudder_range --fail "--rudder must be within -90\\.\\.90 deg, got '95'"
   -- ${FOILCAT} turning-circle --rudder 95)
@@ -204,9 +217,9 @@ fc_cli_test(zigzag_bad_rudder_range --fail "--rudder for zigzag .* got '91'"
   -- ${FOILCAT} zigzag --rudder 91)
 fc_cli_test(zigzag_zero_rudder --fail "--rudder for zigzag must be within -90\\.\\.90 deg and not 0 .* got '0'"
   -- ${FOILCAT} zigzag --rudder 0)
-fc_cli_test(zigzag_bad_rudder_text --fail "--rudder expects a finite number, got 'ten'"
+fc_cli_test(zigzag_bad_rudder_text --fail "--rudder expects a finite number in decimal notation: 'ten' is not a number"
   -- ${FOILCAT} zigzag --rudder ten --heading 10)
-fc_cli_test(zigzag_bad_heading_text --fail "--heading expects a finite number, got 'x'"
+fc_cli_test(zigzag_bad_heading_text --fail "--heading expects a finite number in decimal notation: 'x' is not a number"
   -- ${FOILCAT} zigzag --heading x)
 fc_cli_test(zigzag_bad_heading_range --fail "--heading must be above 0 and at most 90 deg, got '0'"
   -- ${FOILCAT} zigzag --heading 0)
@@ -243,7 +256,7 @@ fc_cli_test(waves_options_csv
      --out ${CMAKE_CURRENT_BINARY_DIR}/waves.csv)
 fc_cli_test(waves_bad_length --fail "--wave-length must be positive, got '0'"
   -- ${FOILCAT} waves --wave-length 0)
-fc_cli_test(waves_bad_height --fail "--wave-height expects a finite number, got 'x'"
+fc_cli_test(waves_bad_height --fail "--wave-height expects a finite number in decimal notation: 'x' is not a number"
   -- ${FOILCAT} waves --wave-height x)
 fc_cli_test(waves_bad_settle --fail "--stop-time 20 must be after the settling time 30"
   -- ${FOILCAT} waves --stop-time 20)

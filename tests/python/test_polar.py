@@ -123,7 +123,7 @@ def test_not_converged_says_why(master_path, fmu_path):
     (["--tws", "10"], "polar needs --twa LIST"),
     (["--tws", "10", "--twa", "200"], "--twa values must be within 0 to 180, got '200'"),
     (["--tws", "10,", "--twa", "90"], "--tws expects comma-separated numbers, got '10,'"),
-    (["--tws", "10", "--twa", "9x"], "--twa expects a finite number, got '9x'"),
+    (["--tws", "10", "--twa", "9x"], "--twa expects a finite number in decimal notation: '9x' is not a number"),
     (["--tws", "10", "--twa", "90", "--tack", "north"], "--tack expects starboard or port"),
     (["--tws", "10", "--twa", "90", "--window", "0.05"], "--window 0.05 s must span"),
 ])

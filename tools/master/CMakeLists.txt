@@ -28,4 +28,4 @@ add_executable(foilcat foilcat.c scenario.c straight.c decay.c maneuver.c waves.
 target_include_directories(foilcat PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 target_compile_definitions(foilcat PRIVATE FC_DEFAULT_FMU="${FC_FMU_PATH}"
                            FC_VERSION="${PROJECT_VERSION}")
-target_link_libraries(foilcat PRIVATE fcm_import fcm_metrics fcm_inputs m)
+target_link_libraries(foilcat PRIVATE fcm_import fcm_metrics fcm_inputs foilcat_numbers m)

@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "metrics.h"
+#include "numbers.h" /* fc_ReadNumber */
 #include "scenario.h"
 
 const char *fcm_extra_value(const fcm_options *o, const char *name)
@@ -17,11 +18,13 @@ const char *fcm_extra_value(const fcm_options *o, const char *name)
 
 int fcm_number(const char *text, const char *what, double *v, char *err, size_t errlen)
 {
-    char *end = NULL;
-    errno = 0;
-    double d = strtod(text, &end);
-    if (end == text || *end != '\0' || errno == ERANGE || !isfinite(d)) {
-        fcm_seterr(err, errlen, "%s expects a finite number, got '%s'", what, text);
+    fc_NumberFormat number; /* decimal notation, as the files' numbers */
+    fc_NumberFormatCurrent(&number);
+    double d = 0.0;
+    const fc_NumberStatus read = fc_ReadNumber(&number, text, strlen(text), &d);
+    if (read != FC_NUMBER_OK) {
+        fcm_seterr(err, errlen, "%s expects a finite number in decimal notation: '%s' %s", what, text,
+                   fc_NumberProblem(read));
         return -1;
     }
     *v = d;

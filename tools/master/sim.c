@@ -1,5 +1,6 @@
 /* foilcat: one co-simulation run (see sim.h). */
 #include "fmi_os.h"
+#include "numbers.h" /* fc_ReadNumber */
 #include "outfile.h"
 #include "sim.h"
 
@@ -19,10 +20,11 @@ static int fcm_parse_value(const fcm_variable *v, const char *text, double *real
 {
     char *end = NULL;
     switch (v->type) {
-    case FCM_REAL:
-        errno = 0;
-        *real = strtod(text, &end);
-        return (end == text || *end != '\0' || errno == ERANGE) ? -1 : 0;
+    case FCM_REAL: { /* decimal notation and finite, as the files' numbers (numbers.h) */
+        fc_NumberFormat number;
+        fc_NumberFormatCurrent(&number);
+        return fc_ReadNumber(&number, text, strlen(text), real) == FC_NUMBER_OK ? 0 : -1;
+    }
     case FCM_INTEGER: {
         errno = 0;
         long l = strtol(text, &end, 10);
@@ -55,9 +57,18 @@ int fcm_assign_set(fcm_assignments *a, const fcm_fmu *fmu, const char *name,
     double real = 0.0;
     int integer = 0;
     if (fcm_parse_value(v, value, &real, &integer) != 0) {
-        fcm_seterr(err, errlen, "value '%s' for variable '%s' is not a valid %s%s", value,
-                   name, fcm_type_name(v->type),
-                   v->type == FCM_BOOLEAN ? " (true, false, 1 or 0)" : "");
+        char why[160] = "";
+        if (v->type == FCM_BOOLEAN) {
+            snprintf(why, sizeof why, " (true, false, 1 or 0)");
+        } else if (v->type == FCM_REAL) {
+            fc_NumberFormat number;
+            fc_NumberFormatCurrent(&number);
+            double ignored = 0.0;
+            snprintf(why, sizeof why, ": it %s",
+                     fc_NumberProblem(fc_ReadNumber(&number, value, strlen(value), &ignored)));
+        }
+        fcm_seterr(err, errlen, "value '%s' for variable '%s' is not a valid %s%s", value, name,
+                   fcm_type_name(v->type), why);
         return -1;
     }
     char *text = strdup(value);
