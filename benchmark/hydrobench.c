@@ -9,7 +9,10 @@
  * the equilibrium as a run in a seaway does, the same poses in both.
  *
  * Each figure is the least CPU time of the calling thread over R
- * repetitions (the machine may be shared). Printed per mesh and surface:
+ * repetitions (the machine may be shared), taken in rounds over the meshes
+ * (every mesh once a round), so that a busy spell slows a round of every
+ * mesh alike, not the repetitions of one: the growth from one mesh to the
+ * next is then a ratio of figures measured in the same rounds. Printed per mesh and surface:
  * microseconds per evaluation, nanoseconds per facet, the growth of the
  * cost per 4x facets from the previous mesh ((c2 / c1)^(ln 4 / ln(n2 / n1))),
  * the facets the surface cuts (mean over the poses), and the ratio of the
@@ -170,6 +173,15 @@ typedef struct {
     double cost, bound, cut, wet, baseline; /* baseline: the cost with the baseline kernels */
 } Figures;
 
+/* one mesh: its hull, what one evaluation needs, its figures */
+typedef struct {
+    fc_Hull *h;
+    fc_HydroWorkspace *ws;
+    Case cs[NPOSE];
+    double build, perFacet, perVertex; /* [s], [s per facet], [s per vertex] */
+    Figures fig[2];                    /* calm, waves */
+} Mesh;
+
 int main(int argc, char **argv)
 {
     const char *config = FC_DEFAULT_CONFIG;
@@ -201,8 +213,9 @@ int main(int argc, char **argv)
     }
     const int laps = (evals + NPOSE - 1) / NPOSE;
     printf("cost of one evaluation of the hull pressure integration (hydrostatic + Froude-Krylov),\n"
-           "least CPU time of %d repetitions of %d evaluations at %d poses (heave +-3 cm, roll +-1.1 deg,\n"
-           "pitch +-0.6 deg about the equilibrium); waves: lambda = L, H = lambda / 25, quartering.\n"
+           "least CPU time of %d repetitions (rounds over the meshes) of %d evaluations at %d poses (heave\n"
+           "+-3 cm, roll +-1.1 deg, pitch +-0.6 deg about the equilibrium); waves: lambda = L, H = lambda / 25,\n"
+           "quartering.\n"
            "x4: growth of the cost per 4x facets from the previous mesh; cut: facets the surface cuts,\n"
            "wet: wet vertices (means over the poses); sf: a streaming pass over every facet in the hull's\n"
            "arrays with the kernels (the depth of its vertices, its whole-facet pressure sums), per facet;\n"
@@ -214,49 +227,70 @@ int main(int argc, char **argv)
            "ratio", "w/c");
     printf("%7s %8s %6s %6s | %8s %7s %5s %6s %7s %6s | %8s %7s %5s %6s %6s %7s %6s | %6s\n", "", "[ms]", "[ns]",
            "[ns]", "[us]", "", "", "", "[us]", "", "[us]", "", "", "", "", "[us]", "", "");
-    double sink = 0.0, prevCost[2] = {0, 0};
-    int prevN = 0;
-    double(*base)[2] = calloc((size_t)(argc - first), sizeof *base), (*best)[2] = calloc((size_t)(argc - first), sizeof *best);
-    int *facets = calloc((size_t)(argc - first), sizeof *facets);
-    if (!base || !best || !facets) {
+    /* every hull first, then the repetitions in rounds over the meshes: a
+     * busy spell of the machine then slows one round of every mesh rather
+     * than every repetition of one, and the least of each figure is taken
+     * over the rounds (the growth compares figures of different meshes) */
+    const int nm = argc - first;
+    Mesh *mesh = calloc((size_t)nm, sizeof *mesh);
+    if (!mesh) {
         fprintf(stderr, "fc_hydrobench: out of memory\n");
         return 1;
     }
-    for (int a = first; a < argc; a++) {
-        snprintf(cfg.meshFile, sizeof cfg.meshFile, "%s", argv[a]);
+    const double rho = cfg.env.waterDensity, rg = rho * cfg.env.gravity;
+    const int slaps = laps / 16 + 1; /* the streaming passes take every facet or vertex: fewer laps */
+    double sink = 0.0;
+    for (int a = 0; a < nm; a++) {
+        Mesh *m = &mesh[a];
+        snprintf(cfg.meshFile, sizeof cfg.meshFile, "%s", argv[first + a]);
         double t0 = cpuNow();
-        fc_Hull *h = fc_HullCreate(&cfg, err, sizeof err);
-        double build = cpuNow() - t0;
-        if (!h) {
+        m->h = fc_HullCreate(&cfg, err, sizeof err);
+        m->build = cpuNow() - t0;
+        if (!m->h) {
             fprintf(stderr, "fc_hydrobench: %s\n", err);
             return 1;
         }
-        fc_HydroWorkspace *ws = fc_HydroWorkspaceCreate(h);
-        Case cs[NPOSE];
-        if (!ws) {
+        m->ws = fc_HydroWorkspaceCreate(m->h);
+        if (!m->ws) {
             fprintf(stderr, "fc_hydrobench: out of memory\n");
             return 1;
         }
-        makeCases(h, cs);
-        const int nt = h->mesh.ntri;
-        const double rho = cfg.env.waterDensity, rg = rho * cfg.env.gravity;
-        const int slaps = laps / 16 + 1; /* the streaming passes take every facet or vertex: fewer laps */
-        const double perFacet = streamFacets(h, cs, rg, slaps, repeat, &sink);
-        const double perVertex = streamVertices(h->kernel, h, &surf[1], cs, rho, slaps, repeat, &sink);
-        Figures fig[2];
+        makeCases(m->h, m->cs);
+        m->perFacet = m->perVertex = HUGE_VAL;
         for (int k = 0; k < 2; k++) {
-            if (!countCut(h, &surf[k], cs, &fig[k].cut, &fig[k].wet)) {
+            if (!countCut(m->h, &surf[k], m->cs, &m->fig[k].cut, &m->fig[k].wet)) {
                 fprintf(stderr, "fc_hydrobench: out of memory\n");
                 return 1;
             }
-            timeEvaluations(h->kernel, h, &cfg, &surf[k], cs, 1, 1, ws, &sink); /* warm-up */
-            fig[k].cost = timeEvaluations(h->kernel, h, &cfg, &surf[k], cs, laps, repeat, ws, &sink);
-            fig[k].baseline = h->kernel == FC_KERNEL_BASELINE
-                                  ? fig[k].cost
-                                  : timeEvaluations(FC_KERNEL_BASELINE, h, &cfg, &surf[k], cs, laps, repeat, ws, &sink);
-            fig[k].bound = perFacet * fig[k].cut + perVertex * fig[k].wet;
+            m->fig[k].cost = m->fig[k].baseline = HUGE_VAL;
         }
-        printf("%7d %8.2f %6.2f %6.2f", nt, 1e3 * build, 1e9 * perFacet, 1e9 * perVertex);
+    }
+    for (int r = 0; r < repeat; r++)
+        for (int a = 0; a < nm; a++) {
+            Mesh *m = &mesh[a];
+            const fc_Hull *h = m->h;
+            m->perFacet = fmin(m->perFacet, streamFacets(h, m->cs, rg, slaps, 1, &sink));
+            m->perVertex = fmin(m->perVertex, streamVertices(h->kernel, h, &surf[1], m->cs, rho, slaps, 1, &sink));
+            for (int k = 0; k < 2; k++) {
+                Figures *f = &m->fig[k];
+                timeEvaluations(h->kernel, h, &cfg, &surf[k], m->cs, 1, 1, m->ws, &sink); /* warm-up */
+                f->cost = fmin(f->cost, timeEvaluations(h->kernel, h, &cfg, &surf[k], m->cs, laps, 1, m->ws, &sink));
+                if (h->kernel != FC_KERNEL_BASELINE)
+                    f->baseline = fmin(f->baseline, timeEvaluations(FC_KERNEL_BASELINE, h, &cfg, &surf[k], m->cs, laps,
+                                                                    1, m->ws, &sink));
+            }
+        }
+    double prevCost[2] = {0, 0};
+    int prevN = 0;
+    for (int a = 0; a < nm; a++) {
+        Mesh *m = &mesh[a];
+        const int nt = m->h->mesh.ntri;
+        Figures *fig = m->fig;
+        for (int k = 0; k < 2; k++) {
+            if (m->h->kernel == FC_KERNEL_BASELINE) fig[k].baseline = fig[k].cost;
+            fig[k].bound = m->perFacet * fig[k].cut + m->perVertex * fig[k].wet;
+        }
+        printf("%7d %8.2f %6.2f %6.2f", nt, 1e3 * m->build, 1e9 * m->perFacet, 1e9 * m->perVertex);
         for (int k = 0; k < 2; k++) {
             printf(" | %8.2f %7.1f", 1e6 * fig[k].cost, 1e9 * fig[k].cost / nt);
             if (prevN > 0)
@@ -269,34 +303,39 @@ int main(int argc, char **argv)
             prevCost[k] = fig[k].cost;
         }
         printf(" | %6.2f\n", fig[1].cost / fig[0].cost);
-        base[a - first][0] = fig[0].baseline, base[a - first][1] = fig[1].baseline;
-        best[a - first][0] = fig[0].cost, best[a - first][1] = fig[1].cost, facets[a - first] = nt;
         prevN = nt;
-        fc_HydroWorkspaceDestroy(ws);
-        fc_HullDestroy(h);
     }
     /* the two figures of the waves against their limits: the growth from
      * the mesh nearest 4k facets to the next, and the wave/calm ratio there */
     int i4 = -1;
-    for (int a = 0; a < argc - first; a++)
-        if (i4 < 0 || fabs(log(facets[a] / 4000.0)) < fabs(log(facets[i4] / 4000.0))) i4 = a;
+    for (int a = 0; a < nm; a++)
+        if (i4 < 0 || fabs(log(mesh[a].h->mesh.ntri / 4000.0)) < fabs(log(mesh[i4].h->mesh.ntri / 4000.0))) i4 = a;
     if (i4 >= 0) {
-        printf("\nwaves at %d facets: %.2f x the calm evaluation (limit 3)\n", facets[i4], best[i4][1] / best[i4][0]);
-        if (i4 + 1 < argc - first)
-            printf("waves from %d to %d facets: the evaluation grows %.2f x (limit 2.5)\n", facets[i4], facets[i4 + 1],
-                   best[i4 + 1][1] / best[i4][1]);
+        const Mesh *m4 = &mesh[i4];
+        printf("\nwaves at %d facets: %.2f x the calm evaluation (limit 3)\n", m4->h->mesh.ntri,
+               m4->fig[1].cost / m4->fig[0].cost);
+        if (i4 + 1 < nm)
+            printf("waves from %d to %d facets: the evaluation grows %.2f x (limit 2.5)\n", m4->h->mesh.ntri,
+                   mesh[i4 + 1].h->mesh.ntri, mesh[i4 + 1].fig[1].cost / m4->fig[1].cost);
     }
     if (fc_HydroKernelFor() == FC_KERNEL_AVX2) {
         printf("\nthe kernels' builds (the same results bit for bit): x86-64 baseline against AVX2, chosen here\n\n");
         printf("%7s | %10s %10s %6s | %10s %10s %6s\n", "facets", "calm base", "calm AVX2", "gain", "waves base",
                "waves AVX2", "gain");
         printf("%7s | %10s %10s %6s | %10s %10s %6s\n", "", "[us]", "[us]", "", "[us]", "[us]", "");
-        for (int a = 0; a < argc - first; a++)
-            printf("%7d | %10.2f %10.2f %6.2f | %10.2f %10.2f %6.2f\n", facets[a], 1e6 * base[a][0], 1e6 * best[a][0],
-                   base[a][0] / best[a][0], 1e6 * base[a][1], 1e6 * best[a][1], base[a][1] / best[a][1]);
+        for (int a = 0; a < nm; a++) {
+            const Figures *f = mesh[a].fig;
+            printf("%7d | %10.2f %10.2f %6.2f | %10.2f %10.2f %6.2f\n", mesh[a].h->mesh.ntri, 1e6 * f[0].baseline,
+                   1e6 * f[0].cost, f[0].baseline / f[0].cost, 1e6 * f[1].baseline, 1e6 * f[1].cost,
+                   f[1].baseline / f[1].cost);
+        }
     } else {
         printf("\nthe kernels: x86-64 baseline (no AVX2 here)\n");
     }
-    free(facets), free(best), free(base);
+    for (int a = nm - 1; a >= 0; a--) { /* reverse order of creation */
+        fc_HydroWorkspaceDestroy(mesh[a].ws);
+        fc_HullDestroy(mesh[a].h);
+    }
+    free(mesh);
     return sink == 12345.678 ? 3 : 0; /* keeps the work observable */
 }
