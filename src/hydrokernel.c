@@ -457,12 +457,15 @@ INLINE void facetRangeIn(const Eval *e, int first, int count, int shell, Acc *ac
         acc->wetted += a;
         acc->shell[shell] += a;
     }
-    for (int i = 0; i < 6; i++) hsSum[i] += hs[i], fkSum[i] += fk[i];
+    for (int i = 0; i < 6; i++) {
+        hsSum[i] += hs[i];
+        if (waves) fkSum[i] += fk[i]; /* calm water: no dynamic pressure, fk stays zero */
+    }
 }
 
-INLINE void facetRangeCalm(const Eval *e, int first, int count, int shell, Acc *acc)
+INLINE void facetRangeCalm(const Eval *e, int first, int count, int shell, Acc *acc, fc_v4 *hsSum)
 {
-    facetRangeIn(e, first, count, shell, acc, acc->hs, acc->fk, false, false);
+    facetRangeIn(e, first, count, shell, acc, hsSum, NULL, false, false);
 }
 
 /* The crossed leaves in waves, one after the other (their sums added to
@@ -509,6 +512,8 @@ static void walkCalm(const Eval *e, Acc *acc)
     const fc_Hull *h = e->h;
     int *stack = e->ws->list, top = 0;
     const double k[3] = {e->R[2][0], e->R[2][1], e->R[2][2]}, ka[3] = {fabs(k[0]), fabs(k[1]), fabs(k[2])};
+    fc_v4 hs[6]; /* the leaves' sums, added in the order they come (kept in locals between leaves) */
+    for (int i = 0; i < 6; i++) hs[i] = acc->hs[i];
     stack[top++] = 0;
     while (top > 0) {
         const int node = stack[--top];
@@ -521,12 +526,13 @@ static void walkCalm(const Eval *e, Acc *acc)
             continue;
         }
         if (nd->child < 0) {
-            facetRangeCalm(e, nd->first, nd->count, nd->shell, acc);
+            facetRangeCalm(e, nd->first, nd->count, nd->shell, acc, hs);
         } else {
             stack[top++] = nd->child + 1;
             stack[top++] = nd->child;
         }
     }
+    for (int i = 0; i < 6; i++) acc->hs[i] = hs[i];
 }
 
 /* What the wave bounds make of a node. */
