@@ -16,14 +16,18 @@
 /* ------------------------------------------------------------------------ */
 /* assignments */
 
-static int fcm_parse_value(const fcm_variable *v, const char *text, double *real, int *integer)
+/* 0, or -1 for text that is not a value of v's type; for a Real, *why
+ * says what the text is instead (numbers.h) */
+static int fcm_parse_value(const fcm_variable *v, const char *text, double *real, int *integer,
+                           fc_NumberStatus *why)
 {
     char *end = NULL;
     switch (v->type) {
-    case FCM_REAL: { /* decimal notation and finite, as the files' numbers (numbers.h) */
+    case FCM_REAL: { /* decimal notation and finite, as the files' numbers */
         fc_NumberFormat number;
         fc_NumberFormatCurrent(&number);
-        return fc_ReadNumber(&number, text, strlen(text), real) == FC_NUMBER_OK ? 0 : -1;
+        *why = fc_ReadNumber(&number, text, strlen(text), real);
+        return *why == FC_NUMBER_OK ? 0 : -1;
     }
     case FCM_INTEGER: {
         errno = 0;
@@ -56,19 +60,11 @@ int fcm_assign_set(fcm_assignments *a, const fcm_fmu *fmu, const char *name,
     }
     double real = 0.0;
     int integer = 0;
-    if (fcm_parse_value(v, value, &real, &integer) != 0) {
-        char why[160] = "";
-        if (v->type == FCM_BOOLEAN) {
-            snprintf(why, sizeof why, " (true, false, 1 or 0)");
-        } else if (v->type == FCM_REAL) {
-            fc_NumberFormat number;
-            fc_NumberFormatCurrent(&number);
-            double ignored = 0.0;
-            snprintf(why, sizeof why, ": it %s",
-                     fc_NumberProblem(fc_ReadNumber(&number, value, strlen(value), &ignored)));
-        }
-        fcm_seterr(err, errlen, "value '%s' for variable '%s' is not a valid %s%s", value, name,
-                   fcm_type_name(v->type), why);
+    fc_NumberStatus why = FC_NUMBER_OK;
+    if (fcm_parse_value(v, value, &real, &integer, &why) != 0) {
+        fcm_seterr(err, errlen, "value '%s' for variable '%s' is not a valid %s%s%s%s", value, name,
+                   fcm_type_name(v->type), v->type == FCM_BOOLEAN ? " (true, false, 1 or 0)" : "",
+                   v->type == FCM_REAL ? ": it " : "", v->type == FCM_REAL ? fc_NumberProblem(why) : "");
         return -1;
     }
     char *text = strdup(value);
