@@ -10,9 +10,10 @@
  *
  * Each figure is the least CPU time of the calling thread over R
  * repetitions (the machine may be shared), taken in rounds over the meshes
- * (every mesh once a round), so that a busy spell slows a round of every
- * mesh alike, not the repetitions of one: the growth from one mesh to the
- * next is then a ratio of figures measured in the same rounds. Printed per mesh and surface:
+ * (every mesh once a round): each mesh's repetitions are then spread over
+ * the whole run, so that a busy spell of some seconds costs every mesh a
+ * repetition or two rather than all the repetitions of one; the least of
+ * each mesh is taken on its own, and may come from another round. Printed per mesh and surface:
  * microseconds per evaluation, nanoseconds per facet, the growth of the
  * cost per 4x facets from the previous mesh ((c2 / c1)^(ln 4 / ln(n2 / n1))),
  * the facets the surface cuts (mean over the poses), and the ratio of the
@@ -270,7 +271,12 @@ int main(int argc, char **argv)
             Mesh *m = &mesh[a];
             const fc_Hull *h = m->h;
             m->perFacet = fmin(m->perFacet, streamFacets(h, m->cs, rg, slaps, 1, &sink));
-            m->perVertex = fmin(m->perVertex, streamVertices(h->kernel, h, &surf[1], m->cs, rho, slaps, 1, &sink));
+            const double perVertex = streamVertices(h->kernel, h, &surf[1], m->cs, rho, slaps, 1, &sink);
+            if (isnan(perVertex)) {
+                fprintf(stderr, "fc_hydrobench: out of memory\n");
+                return 1;
+            }
+            m->perVertex = fmin(m->perVertex, perVertex);
             for (int k = 0; k < 2; k++) {
                 Figures *f = &m->fig[k];
                 timeEvaluations(h->kernel, h, &cfg, &surf[k], m->cs, 1, 1, m->ws, &sink); /* warm-up */

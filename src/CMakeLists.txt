@@ -1,8 +1,9 @@
-# Numbers in files, in decimal notation whatever the locale (numbers.c,
-# numbers.h): the model library's configuration and STL readers, and the C
-# master's inputs CSV, which links this library alone of src/ (PRIVATE: its
-# include directory, src/, for numbers.h, reaches no further; the FMI layer
-# never sees it).
+# Numbers in files and on the command line, in decimal notation whatever the
+# locale (numbers.c, numbers.h): the model library's configuration and STL
+# readers, and the C master's inputs CSV, numeric options and --set values;
+# the master links this library alone of src/ (PRIVATE in the model: the FMI
+# layer never sees it; the master gets src/ on its include path for
+# numbers.h).
 add_library(foilcat_numbers STATIC numbers.c)
 target_include_directories(foilcat_numbers INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(foilcat_numbers PUBLIC m)

@@ -592,8 +592,8 @@ void fc_HullDestroy(fc_Hull *h)
     free(h->shellArea);
     free(h->integral);
     free(h->block);
-    free(h->borrowedStart);
     free(h->borrowed);
+    free(h->borrowedStart);
     free(h->node);
     fc_MeshFree(&h->mesh);
     free(h);

@@ -346,6 +346,11 @@ INLINE void facetRangeIn(const Eval *e, int first, int count, int shell, Acc *ac
     const fc_v4 zero = fc_set1(0.0), nrg = fc_set1(-e->rg);
     fc_v4 wettedLeaf = zero, hs[6], fk[6];
     for (int i = 0; i < 6; i++) hs[i] = fk[i] = zero;
+    /* in waves every vertex a facet uses was computed in this evaluation
+     * (own or borrowed: walkWaves), but for the last leaf's padding facets,
+     * whose vertex numbers are 0: their three vertices are one, so they are
+     * never cut, and their zero area and moments add nothing whatever the
+     * values read */
     const double *wsEta = e->ws->eta, *wsQ = e->ws->q;
     for (int j = first; j < first + count; j += 4) {
         fc_v4 x[3], y[3], z[3], zE[3], s[3], eta[3], q[3];

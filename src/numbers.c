@@ -21,6 +21,7 @@
 #include "numbers.h"
 
 #include <errno.h>
+#include <float.h>
 #include <math.h>
 #include <stdbool.h>
 #include <stdio.h>
@@ -130,10 +131,13 @@ fc_NumberStatus fc_ReadNumber(const fc_NumberFormat *f, const char *s, size_t le
     errno = 0;
     char *end = NULL;
     const double v = strtod(buf, &end);
-    const bool range = errno == ERANGE;
+    /* from the value: C libraries differ on ERANGE near DBL_MIN (glibc sets
+     * it for text that rounds up to DBL_MIN, mingw's does not); ERANGE is
+     * asked only for nonzero text read as zero */
+    const bool range = !isfinite(v) || (v != 0.0 && fabs(v) < DBL_MIN) || (v == 0.0 && errno == ERANGE);
     errno = saved;
     if ((size_t)(end - buf) != j) return FC_NUMBER_MALFORMED; /* not read as a whole: a locale without "." */
-    if (range || !isfinite(v)) return FC_NUMBER_RANGE;
+    if (range) return FC_NUMBER_RANGE;
     *value = v;
     return FC_NUMBER_OK;
 }

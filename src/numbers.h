@@ -1,10 +1,12 @@
 /* foilcat: numbers in files (numbers.c), read in decimal notation with a
  * decimal point whatever the locale of the process.
  *
- * One reader for every number a file gives: the configuration's values and
- * Froude numbers (config.c), the ASCII STL's coordinates (stl.c) and the C
- * master's inputs CSV (tools/master/inputs.c, which links this file alone
- * of the model library: library foilcat_numbers).
+ * One reader for every number a file or a user gives: the configuration's
+ * values and Froude numbers (config.c), the ASCII STL's coordinates (stl.c;
+ * its ignored facet normals also take inf and nan), and in the C master the
+ * inputs CSV (tools/master/inputs.c), the numeric options (scenario.c) and
+ * the Real values of --set (sim.c): the master links this file alone of
+ * the model library (library foilcat_numbers).
  *
  * Accepted: decimal notation, an optional sign, digits with an optional
  * point and fraction (at least one digit, on either side of the point), an
@@ -13,7 +15,10 @@
  * with its reason: anything else (white space, a comma for the point, a
  * second point, text after the number), C's hexadecimal notation (0x1p-3),
  * inf, infinity and nan in any case, a decimal number beyond the range of a
- * double (1e999, 1e-400) and one longer than FC_NUMBER_MAX characters. The
+ * double (1e999) or nonzero below its smallest normal magnitude, DBL_MIN
+ * = 2.2250738585072014e-308 (1e-310, 1e-400: decided from the value read,
+ * so that every C library answers alike), and one longer than
+ * FC_NUMBER_MAX characters. The
  * readers trim their own separators (an XML value's white space, a CSV
  * field's spaces) before they ask. */
 #ifndef FC_NUMBERS_H
@@ -27,15 +32,16 @@ typedef struct {
     size_t len;
 } fc_NumberFormat;
 
-/* The longest number read [characters]. */
+/* The longest number read [characters], and as text for messages. */
 #define FC_NUMBER_MAX 4200 /* more than a configuration value, FC_PATH_MAX */
+#define FC_NUMBER_MAX_TEXT "4200"
 
 typedef enum {
     FC_NUMBER_OK = 0,
     FC_NUMBER_MALFORMED,   /* not a number in decimal notation (or nothing) */
     FC_NUMBER_HEXADECIMAL, /* C's hexadecimal notation: 0x1p-3, -0X.8 */
     FC_NUMBER_NONFINITE,   /* inf, infinity, nan, nan(...), in any case, signed or not */
-    FC_NUMBER_RANGE,       /* decimal, but beyond the range of a double: 1e999, 1e-400 */
+    FC_NUMBER_RANGE,       /* decimal, but beyond the normal range of a double: 1e999, 1e-310 */
     FC_NUMBER_TOO_LONG     /* decimal, longer than FC_NUMBER_MAX characters */
 } fc_NumberStatus;
 

@@ -900,7 +900,7 @@ static const char *refusedNumber(const Lexer *lx, fc_NumberStatus status)
     case FC_NUMBER_RANGE:
         return "a number beyond the range of a double";
     case FC_NUMBER_TOO_LONG:
-        return "a number of more than FC_NUMBER_MAX (4200) characters";
+        return "a number too long (more than " FC_NUMBER_MAX_TEXT " characters)";
     default:
         return NULL;
     }
@@ -941,10 +941,15 @@ static bool expectKeyword(const char *path, Lexer *lx, const char *kw, char *err
     return false;
 }
 
-static bool expectNumber(const char *path, Lexer *lx, double *v, char *err, size_t errSize)
+/* A number; `ignored` (a facet normal, which the mesh recomputes) also
+ * takes inf and nan, which some writers put on degenerate facets. */
+static bool expectNumber(const char *path, Lexer *lx, double *v, bool ignored, char *err, size_t errSize)
 {
     lexNext(lx);
-    if (lx->tok && fc_ReadNumber(&lx->num, lx->tok, lx->len, v) == FC_NUMBER_OK) return true;
+    if (lx->tok) {
+        const fc_NumberStatus read = fc_ReadNumber(&lx->num, lx->tok, lx->len, v);
+        if (read == FC_NUMBER_OK || (ignored && read == FC_NUMBER_NONFINITE)) return true;
+    }
     asciiError(path, lx, "a number", err, errSize);
     return false;
 }
@@ -978,13 +983,13 @@ static fc_Status readAscii(const char *path, const char *buf, size_t size, Soup 
         double normal, v[9];
         if (!expectKeyword(path, &lx, "normal", err, errSize)) return FC_ERROR;
         for (int k = 0; k < 3; k++)
-            if (!expectNumber(path, &lx, &normal, err, errSize)) return FC_ERROR; /* ignored */
+            if (!expectNumber(path, &lx, &normal, true, err, errSize)) return FC_ERROR; /* ignored */
         if (!expectKeyword(path, &lx, "outer", err, errSize) || !expectKeyword(path, &lx, "loop", err, errSize))
             return FC_ERROR;
         for (int k = 0; k < 3; k++) {
             if (!expectKeyword(path, &lx, "vertex", err, errSize)) return FC_ERROR;
             for (int c = 0; c < 3; c++)
-                if (!expectNumber(path, &lx, &v[3 * k + c], err, errSize)) return FC_ERROR;
+                if (!expectNumber(path, &lx, &v[3 * k + c], false, err, errSize)) return FC_ERROR;
         }
         if (!expectKeyword(path, &lx, "endloop", err, errSize) || !expectKeyword(path, &lx, "endfacet", err, errSize))
             return FC_ERROR;

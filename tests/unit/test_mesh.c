@@ -176,7 +176,8 @@ static void testCube(fc_TestCounts *c)
         fprintf(f, "solid forms\n");
         int k = 0;
         for (int t = 0; t < s.n; t++) {
-            fprintf(f, "facet normal 0 0 0\nouter loop\n");
+            /* the normals, ignored, may be inf or nan (some writers put them on degenerate facets) */
+            fprintf(f, t % 3 ? "facet normal 0 0 0\nouter loop\n" : "facet normal nan -NaN -inf\nouter loop\n");
             for (int j = 0; j < 3; j++, k++)
                 fprintf(f, "vertex %s %s %s\n", forms[s.v[t][3 * j] != 0.0][k % 6],
                         forms[s.v[t][3 * j + 1] != 0.0][(k + 1) % 6], forms[s.v[t][3 * j + 2] != 0.0][(k + 2) % 6]);
@@ -310,14 +311,15 @@ static void testFailures(fc_TestCounts *c)
 
     /* numbers in decimal notation only (src/numbers.h): strtod would read
      * C's hexadecimal notation, inf and nan; each is refused at its line,
-     * named by its kind, never quoted (the normals, ignored, too) */
+     * named by its kind, never quoted (the ignored normals take inf and nan,
+     * not hexadecimal notation) */
     const char *hexVertex = "solid x\nfacet normal 0 0 1\n outer loop\n  vertex 0 0 0\n  vertex 0x1p0 0 0\n";
     expectTextFailure(c, "mesh_hex.stl", hexVertex,
                       "mesh_hex.stl:5: malformed ASCII STL: expected a number, found a number in hexadecimal notation",
                       NULL);
-    const char *infNormal = "solid x\nfacet normal -Inf 0 1\n outer loop\n";
-    expectTextFailure(c, "mesh_infnormal.stl", infNormal, "mesh_infnormal.stl:2:",
-                      "found 'inf', not a finite number");
+    const char *hexNormal = "solid x\nfacet normal 0x1p0 0 1\n outer loop\n";
+    expectTextFailure(c, "mesh_hexnormal.stl", hexNormal, "mesh_hexnormal.stl:2:",
+                      "found a number in hexadecimal notation");
     const char *beyond =
         "solid x\nfacet normal 0 0 1\n outer loop\n  vertex 0 0 0\n  vertex 1 0 0\n  vertex 0 1e999 0\n";
     expectTextFailure(c, "mesh_beyond.stl", beyond, "mesh_beyond.stl:6:",

@@ -44,6 +44,8 @@ int main(void)
         {"3E+04", 3e4},         {"-2.5e-3", -2.5e-3},  {"1e308", 1e308},    {"-1.7976931348623157e308", -DBL_MAX},
         {"2.2250738585072014e-308", DBL_MIN},          {"0.1", 0.1},        {"1025", 1025.0},
         {"13.45", 13.45},       {"0.30000000000000004", 0.30000000000000004},
+        /* rounds to DBL_MIN: glibc's strtod sets ERANGE for it, mingw's does not; read alike on both */
+        {"2.2250738585072012e-308", DBL_MIN},          {"0e999999", 0.0},   {"-0", -0.0},
     };
     for (size_t i = 0; i < sizeof good / sizeof good[0]; i++) {
         double v = -1.0;
@@ -67,7 +69,8 @@ int main(void)
         {"+0xAp0", FC_NUMBER_HEXADECIMAL}, {"inf", FC_NUMBER_NONFINITE},      {"-INF", FC_NUMBER_NONFINITE},
         {"+Infinity", FC_NUMBER_NONFINITE}, {"nan", FC_NUMBER_NONFINITE},     {"-NaN", FC_NUMBER_NONFINITE},
         {"nan(0x7)", FC_NUMBER_NONFINITE}, {"1e999", FC_NUMBER_RANGE},        {"-1e999", FC_NUMBER_RANGE},
-        {"1e-400", FC_NUMBER_RANGE},       {"", FC_NUMBER_MALFORMED},          {" 1", FC_NUMBER_MALFORMED},
+        {"1e-400", FC_NUMBER_RANGE},       {"1e-310", FC_NUMBER_RANGE},        {"-4.9e-324", FC_NUMBER_RANGE},
+        {"", FC_NUMBER_MALFORMED},          {" 1", FC_NUMBER_MALFORMED},
         {"1 ", FC_NUMBER_MALFORMED},       {"\t1", FC_NUMBER_MALFORMED},       {"\v1", FC_NUMBER_MALFORMED},
         {"0,22", FC_NUMBER_MALFORMED},     {"1.2.3", FC_NUMBER_MALFORMED},     {"9.8x1", FC_NUMBER_MALFORMED},
         {"1e", FC_NUMBER_MALFORMED},       {"1e+", FC_NUMBER_MALFORMED},       {"e5", FC_NUMBER_MALFORMED},
