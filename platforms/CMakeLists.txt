@@ -157,8 +157,9 @@ if(FC_WIN64)
   fc_deps(win64)
   set(FC_WIN64_DLL ${CMAKE_BINARY_DIR}/win64/fmu/FoilingCatamaran.dll CACHE INTERNAL "")
   set(FC_WIN64_BIN ${CMAKE_BINARY_DIR}/win64/bin CACHE INTERNAL "")
-  set(FC_win64_OUTPUTS ${FC_WIN64_DLL} ${FC_WIN64_BIN}/foilcat.exe ${FC_WIN64_BIN}/test_winpaths.exe)
-  fc_platform_build(win64 FoilingCatamaran foilcat test_winpaths)
+  set(FC_win64_OUTPUTS ${FC_WIN64_DLL} ${FC_WIN64_BIN}/foilcat.exe ${FC_WIN64_BIN}/test_winpaths.exe
+      ${FC_WIN64_BIN}/test_numbers.exe)
+  fc_platform_build(win64 FoilingCatamaran foilcat test_winpaths test_numbers)
 endif()
 
 # The shipped binaries: stripped copies (the unstripped ones stay in

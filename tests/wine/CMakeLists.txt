@@ -8,12 +8,19 @@
 #                        (compare_metrics.py; docs/platforms.md);
 #   wine.out_files       foilcat.exe's --out: an older file replaced
 #                        (MoveFileExW), Ctrl-C while writing, a folder refused
-#                        (out_files.py; docs/usage.md#output-files).
+#                        (out_files.py; docs/usage.md#output-files);
+#   wine.numbers         the number reader of the files (unit.test_numbers,
+#                        src/numbers.c) built for win64: the same numbers
+#                        read and refused with the C runtime of Windows.
 if(FC_PLATFORM STREQUAL "win64")
   add_executable(test_winpaths test_winpaths.c ${PROJECT_SOURCE_DIR}/tests/harness/ft.c
                  ${PROJECT_SOURCE_DIR}/tests/harness/check.c)
   target_include_directories(test_winpaths PRIVATE ${PROJECT_SOURCE_DIR}/tests/harness)
   target_link_libraries(test_winpaths PRIVATE fcm_import m)
+  add_executable(test_numbers ${PROJECT_SOURCE_DIR}/tests/unit/test_numbers.c
+                 ${PROJECT_SOURCE_DIR}/tests/harness/check.c)
+  target_include_directories(test_numbers PRIVATE ${PROJECT_SOURCE_DIR}/tests/harness ${PROJECT_SOURCE_DIR}/include)
+  target_link_libraries(test_numbers PRIVATE foilcat_numbers m)
   return()
 endif()
 
@@ -34,6 +41,8 @@ set_tests_properties(wine.server_end PROPERTIES FIXTURES_CLEANUP fc_wine TIMEOUT
 
 add_test(NAME wine.winpaths
          COMMAND ${CMAKE_COMMAND} -E env ${FC_WINE_ENV} ${FC_WINE} ${FC_WIN64_BIN}/test_winpaths.exe ${FC_WINE_FMU})
+add_test(NAME wine.numbers
+         COMMAND ${CMAKE_COMMAND} -E env ${FC_WINE_ENV} ${FC_WINE} ${FC_WIN64_BIN}/test_numbers.exe)
 
 # foilcat.exe against foilcat: scenario name | relative tolerance | noise floor | foilcat
 # arguments (compare_metrics.py; the default solver is CVODE Adams)
@@ -42,7 +51,7 @@ set(FC_WINE_RUNS
   "turning_circle_Fn0.3_default|1e-4|5.8e-5|turning-circle --foils none --rudder 35 --froude 0.3"
   "straight_L_10ms_rk4|1e-9|1e-12|straight --foils L --speed 10 --set foil.controller=true --set tfoil.controller=true --set solver=1"
   "straight_L_10ms_default|1e-4|5.8e-5|straight --foils L --speed 10 --set foil.controller=true --set tfoil.controller=true")
-set(FC_WINE_TESTS wine.winpaths)
+set(FC_WINE_TESTS wine.winpaths wine.numbers)
 foreach(run ${FC_WINE_RUNS})
   string(REPLACE "|" ";" run "${run}")
   list(GET run 0 name)
