@@ -28,8 +28,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define FC_NUMBER_STRING_(x) #x
-#define FC_NUMBER_STRING(x) FC_NUMBER_STRING_(x)
 
 void fc_NumberFormatCurrent(fc_NumberFormat *f)
 {
@@ -154,7 +152,7 @@ const char *fc_NumberProblem(fc_NumberStatus status)
     case FC_NUMBER_RANGE:
         return "is beyond the range of a double (magnitudes from 2.2e-308 to 1.8e308, or 0)";
     case FC_NUMBER_TOO_LONG:
-        return "is a number longer than " FC_NUMBER_STRING(FC_NUMBER_MAX) " characters";
+        return "is a number longer than " FC_NUMBER_MAX_TEXT " characters";
     case FC_NUMBER_MALFORMED:
     default:
         return "is not a number";

@@ -34,7 +34,9 @@ typedef struct {
 
 /* The longest number read [characters], and as text for messages. */
 #define FC_NUMBER_MAX 4200 /* more than a configuration value, FC_PATH_MAX */
-#define FC_NUMBER_MAX_TEXT "4200"
+#define FC_NUMBER_STRING_(x) #x
+#define FC_NUMBER_STRING(x) FC_NUMBER_STRING_(x)
+#define FC_NUMBER_MAX_TEXT FC_NUMBER_STRING(FC_NUMBER_MAX)
 
 typedef enum {
     FC_NUMBER_OK = 0,
