@@ -1,11 +1,12 @@
 # Numbers in files and on the command line, in decimal notation whatever the
-# locale (numbers.c, numbers.h): the model library's configuration and STL
-# readers, and the C master's inputs CSV, numeric options and --set values;
-# the master links this library alone of src/ (PRIVATE in the model: the FMI
-# layer never sees it; the master gets src/ on its include path for
-# numbers.h).
-add_library(foilcat_numbers STATIC numbers.c)
-target_include_directories(foilcat_numbers INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+# locale (numbers/numbers.c, numbers/numbers.h): the model library's
+# configuration and STL readers, and the C master's inputs CSV, numeric
+# options and --set values. In a folder of its own, so that the master, which
+# links this library alone of src/, gets numbers.h on its include path and
+# none of the model's private headers (PRIVATE in the model: the FMI layer
+# never sees it).
+add_library(foilcat_numbers STATIC numbers/numbers.c)
+target_include_directories(foilcat_numbers INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/numbers)
 target_link_libraries(foilcat_numbers PUBLIC m)
 
 # The model library: knows nothing of FMI. Static and position-independent,
@@ -59,4 +60,4 @@ target_link_libraries(foilcat_model PUBLIC LibXml2::LibXml2 fc_sundials m PRIVAT
 # FMI layer (tests/fmu: fmu.public_header_only).
 add_library(foilcat_model_internal INTERFACE)
 target_include_directories(foilcat_model_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(foilcat_model_internal INTERFACE foilcat_model)
+target_link_libraries(foilcat_model_internal INTERFACE foilcat_model foilcat_numbers)  # fc_internal.h: numbers.h

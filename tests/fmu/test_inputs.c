@@ -124,7 +124,7 @@ int main(int argc, char **argv)
                  "inputs-test.csv:4: column 2 (a): 'x' is not a number");
     expect_error(&tc, dir, "time,a\n0,1\n1,\n", "inputs-test.csv:3: column 2 (a): '' is not a number");
     expect_error(&tc, dir, "time,a\n0,inf\n", "inputs-test.csv:2: column 2 (a): 'inf' is not a finite number");
-    /* decimal notation only (src/numbers.h): strtod would read these */
+    /* decimal notation only (src/numbers/numbers.h): strtod would read these */
     expect_error(&tc, dir, "time,a\n0,0x1p-2\n",
                  "inputs-test.csv:2: column 2 (a): '0x1p-2' is in hexadecimal notation (numbers are read in decimal "
                  "notation only");

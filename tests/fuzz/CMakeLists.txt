@@ -10,7 +10,6 @@ if(FC_FUZZ)
   # it cost 60 % of the FMI target's time and guides nothing.
   file(GLOB FC_NUMERIC_SOURCES ${PROJECT_SOURCE_DIR}/src/*.c)
   list(REMOVE_ITEM FC_NUMERIC_SOURCES ${PROJECT_SOURCE_DIR}/src/config.c ${PROJECT_SOURCE_DIR}/src/stl.c
-       ${PROJECT_SOURCE_DIR}/src/numbers.c
        ${PROJECT_SOURCE_DIR}/src/files.c)
   set_source_files_properties(${FC_NUMERIC_SOURCES} DIRECTORY ${PROJECT_SOURCE_DIR}/src
     PROPERTIES COMPILE_OPTIONS -fno-sanitize-coverage=trace-cmp)

@@ -309,7 +309,7 @@ static void testFailures(fc_TestCounts *c)
     const char *none = "solid nothing\nendsolid nothing\n";
     expectTextFailure(c, "mesh_nofacets.stl", none, "no facets", NULL);
 
-    /* numbers in decimal notation only (src/numbers.h): strtod would read
+    /* numbers in decimal notation only (src/numbers/numbers.h): strtod would read
      * C's hexadecimal notation, inf and nan; each is refused at its line,
      * named by its kind, never quoted (the ignored normals take inf and nan,
      * not hexadecimal notation) */

@@ -1,4 +1,4 @@
-/* The number reader of the files (src/numbers.c): decimal notation is read,
+/* The number reader of the files (src/numbers/numbers.c): decimal notation is read,
  * to the double the C compiler gives the same literal and bit for bit what
  * strtod reads in the C locale (the value every file gave before the reader
  * checked the notation); hexadecimal notation, inf, infinity, nan, white
@@ -7,10 +7,11 @@
  * as they were. */
 #include <errno.h>
 #include <float.h>
+#include <stdbool.h>
 #include <stdint.h>
 
 #include "check.h"
-#include "fc_internal.h"
+#include "numbers.h"
 
 static fc_NumberStatus readText(const fc_NumberFormat *f, const char *s, double *v)
 {

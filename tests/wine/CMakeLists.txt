@@ -10,7 +10,7 @@
 #                        (MoveFileExW), Ctrl-C while writing, a folder refused
 #                        (out_files.py; docs/usage.md#output-files);
 #   wine.numbers         the number reader of the files (unit.test_numbers,
-#                        src/numbers.c) built for win64: the same numbers
+#                        src/numbers/numbers.c) built for win64: the same numbers
 #                        read and refused with the C runtime of Windows.
 if(FC_PLATFORM STREQUAL "win64")
   add_executable(test_winpaths test_winpaths.c ${PROJECT_SOURCE_DIR}/tests/harness/ft.c

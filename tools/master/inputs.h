@@ -4,7 +4,7 @@
  * The file: a header row `time,NAME,NAME,...` (FMU variable names as in
  * modelDescription.xml), then one row per time with a number in every
  * field, SI units (angles in rad). Numbers in decimal notation (0.25,
- * -1.5e-3; src/numbers.h): hexadecimal notation, inf and nan are refused.
+ * -1.5e-3; src/numbers/numbers.h): hexadecimal notation, inf and nan are refused.
  * Fields are separated by commas; spaces and tabs around a field and a pair
  * of double quotes around a header name are ignored; lines of only spaces
  * and tabs are skipped; CRLF line ends are accepted.
