@@ -11,8 +11,9 @@ if(FC_FUZZ)
   file(GLOB FC_NUMERIC_SOURCES ${PROJECT_SOURCE_DIR}/src/*.c)
   list(REMOVE_ITEM FC_NUMERIC_SOURCES ${PROJECT_SOURCE_DIR}/src/config.c ${PROJECT_SOURCE_DIR}/src/stl.c
        ${PROJECT_SOURCE_DIR}/src/files.c)
-  set_source_files_properties(${FC_NUMERIC_SOURCES} DIRECTORY ${PROJECT_SOURCE_DIR}/src
-    PROPERTIES COMPILE_OPTIONS -fno-sanitize-coverage=trace-cmp)
+  # appended: the kernels' own options (src/CMakeLists.txt) stay
+  set_property(SOURCE ${FC_NUMERIC_SOURCES} DIRECTORY ${PROJECT_SOURCE_DIR}/src
+    APPEND PROPERTY COMPILE_OPTIONS -fno-sanitize-coverage=trace-cmp)
 endif()
 foreach(t ${FC_FUZZ_TARGETS})
   if(FC_FUZZ)
