@@ -22,8 +22,13 @@
  * three depths and whole-facet pressure sums) and, in waves, the elevation
  * and pressure of the wave at every wet vertex, at the rates of a streaming
  * pass over every facet of the hull's arrays (fc_HydroStream) and of the
- * wave kernel over every vertex in one batch (fc_WavesBatch). Then,
- * where the processor has AVX2, the same costs with the x86-64 baseline
+ * wave kernel over every vertex in one batch (fc_WavesBatch). Then the
+ * two figures of the waves against their limits (the growth from the mesh
+ * nearest 4k facets to the next, at most 2.5x; the wave/calm ratio at 4k,
+ * at most 3x), each beside the same figure of the lower bound, and what the
+ * two limits ask at once of the larger mesh: its wave evaluation within
+ * 2.5 x 3 x the calm one at 4k, in microseconds and against its bound.
+ * Then, where the processor has AVX2, the same costs with the x86-64 baseline
  * build of the kernels beside those of the AVX2 build. */
 #include <stdio.h>
 #include <stdlib.h>
@@ -317,12 +322,23 @@ int main(int argc, char **argv)
     for (int a = 0; a < nm; a++)
         if (i4 < 0 || fabs(log(mesh[a].h->mesh.ntri / 4000.0)) < fabs(log(mesh[i4].h->mesh.ntri / 4000.0))) i4 = a;
     if (i4 >= 0) {
+        /* beside each, what the lower bound alone gives; and what the two
+         * limits ask together of the larger mesh: a wave evaluation there
+         * of at most 2.5 x 3 x the calm one at 4k */
         const Mesh *m4 = &mesh[i4];
-        printf("\nwaves at %d facets: %.2f x the calm evaluation (limit 3)\n", m4->h->mesh.ntri,
-               m4->fig[1].cost / m4->fig[0].cost);
-        if (i4 + 1 < nm)
-            printf("waves from %d to %d facets: the evaluation grows %.2f x (limit 2.5)\n", m4->h->mesh.ntri,
-                   mesh[i4 + 1].h->mesh.ntri, mesh[i4 + 1].fig[1].cost / m4->fig[1].cost);
+        const Figures *w4 = &m4->fig[1];
+        printf("\nwaves at %d facets: %.2f x the calm evaluation (limit 3); their lower bound alone: %.2f x\n",
+               m4->h->mesh.ntri, w4->cost / m4->fig[0].cost, w4->bound / m4->fig[0].cost);
+        if (i4 + 1 < nm) {
+            const Mesh *m16 = &mesh[i4 + 1];
+            const Figures *w16 = &m16->fig[1];
+            const double most = 2.5 * 3.0 * m4->fig[0].cost;
+            printf("waves from %d to %d facets: the evaluation grows %.2f x (limit 2.5); their lower bound: %.2f x\n",
+                   m4->h->mesh.ntri, m16->h->mesh.ntri, w16->cost / w4->cost, w16->bound / w4->bound);
+            printf("both limits at once: the wave evaluation at %d facets in at most 2.5 x 3 x the calm one at %d\n"
+                   "  (%.2f us), %.2f x its lower bound\n",
+                   m16->h->mesh.ntri, m4->h->mesh.ntri, 1e6 * most, most / w16->bound);
+        }
     }
     if (fc_HydroKernelFor() == FC_KERNEL_AVX2) {
         printf("\nthe kernels' builds (the same results bit for bit): x86-64 baseline against AVX2, chosen here\n\n");
