@@ -15,6 +15,7 @@ own status.
 
 Run as its own ctest test (python.sweep), beside python.fmpy."""
 
+import contextlib
 import json
 import math
 import os
@@ -413,9 +414,20 @@ def journal_rows(out):
 
 
 def start(args, log):
+    """The sweep in a process group of its own (so that a signal to the
+    group, as a terminal's Ctrl-C, reaches it and its workers only)."""
     with open(log, "w") as f:
         return subprocess.Popen(ANALYSIS + ["sweep"] + [str(a) for a in args], stdout=f,
-                                stderr=subprocess.STDOUT)
+                                stderr=subprocess.STDOUT, start_new_session=True)
+
+
+def only_the_runners_lines(text):
+    """What a stopped sweep printed is the runner's own lines ("sweep: ..."):
+    nothing of distributed's (a cancelled case's CancelledError, a nanny's
+    warnings, a traceback)."""
+    for bad in ("Traceback", "CancelledError", "Task was destroyed", "distributed."):
+        assert bad not in text, text
+    assert all(x.startswith("sweep: ") for x in text.splitlines()), text
 
 
 def wait_rows(out, proc, n, log, timeout=120):
@@ -431,7 +443,7 @@ def finish(proc, log, timeout=90):
     try:
         return proc.wait(timeout=timeout)
     except subprocess.TimeoutExpired:
-        proc.kill()
+        os.killpg(proc.pid, signal.SIGKILL)
         proc.wait()
         pytest.fail(f"the sweep did not end within {timeout} s\n{log.read_text()}")
 
@@ -471,21 +483,28 @@ def test_unwritable_out_is_refused_before_any_case(where, fmu_path, tmp_path):
 
 @pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM], ids=["SIGINT", "SIGTERM"])
 def test_interrupted_sweep_keeps_its_rows_and_resumes(sig, fmu_path, tmp_path):
-    """SIGINT (Ctrl-C) or SIGTERM to the runner once two cases are in the
-    journal: status 130 / 143, the table holds exactly the rows of the
-    journal, and a message says how to go on. After SIGINT, the same command
-    without --resume is refused (the journal is there); with --resume it runs
-    only the other cases, and the first ones stay as they were."""
+    """SIGINT to the runner's process group (Ctrl-C on a terminal: the
+    local cluster's workers get it too) or SIGTERM to the runner, once two
+    cases are in the journal, the next two running: status 130 / 143, the
+    runner's lines only (the cases it drops say nothing), the table holds
+    exactly the rows of the journal, and a message says how to go on. After
+    SIGINT, the same command without --resume is refused (the journal is
+    there); with --resume it runs only the other cases, and the first ones
+    stay as they were."""
     speeds = [4.0 + 0.25 * i for i in range(8)]
     f = straight_sweep(tmp_path / "eight.toml", speeds, 200.0)  # about half a second each
     out, log = tmp_path / "eight.csv", tmp_path / "first.log"
     args = [f, "--fmu", fmu_path, "--workers", 2, "--out", out, "--no-progress"]
     proc = start(args, log)
     wait_rows(out, proc, 2, log)
-    proc.send_signal(sig)
+    if sig == signal.SIGINT:
+        os.killpg(proc.pid, sig)
+    else:
+        proc.send_signal(sig)
     rc = finish(proc, log)
     text = log.read_text()
     assert rc == {signal.SIGINT: 130, signal.SIGTERM: 143}[sig], text
+    only_the_runners_lines(text)
     assert f"stopped by {sig.name}" in text and "--resume" in text, text
     held = {r["row"]["case"]: r["row"] for r in journal_rows(out)}
     assert 2 <= len(held) < 8, text
@@ -507,6 +526,41 @@ def test_interrupted_sweep_keeps_its_rows_and_resumes(sig, fmu_path, tmp_path):
     assert sorted(final) == list(range(8)) and all(x["status"] == "ok" for x in final.values())
     assert all(final[i] == rows[i] for i in held)
     assert not pathlib.Path(f"{out}.journal").exists()
+
+
+def test_ctrl_c_while_the_local_cluster_starts(fmu_path, tmp_path):
+    """Ctrl-C (SIGINT to the process group) while the local cluster's first
+    worker process starts (it has loaded a module of the environment's
+    site-packages: Python's SIGINT handler is in place, distributed being
+    imported): status 130, no case run, the runner's lines only: no worker
+    takes it and dies half-started with its traceback, and the runner stops
+    once the cluster is up and closes it (not distributed at exit, with its
+    AssertionError on a worker still starting)."""
+    import psutil
+
+    f = straight_sweep(tmp_path / "two.toml", [4.0, 4.5], 200.0)
+    out, log = tmp_path / "two.csv", tmp_path / "two.log"
+    proc = start([f, "--fmu", fmu_path, "--workers", 2, "--out", out, "--no-progress"], log)
+    runner, t0 = psutil.Process(proc.pid), time.monotonic()
+
+    def a_worker_starting():
+        for child in runner.children():
+            with contextlib.suppress(psutil.Error):
+                if "spawn_main" in " ".join(child.cmdline()) and any(
+                        "site-packages" in m.path for m in child.memory_maps()):
+                    return True
+        return False
+
+    while not a_worker_starting():
+        assert proc.poll() is None, f"the sweep ended early ({proc.returncode})\n{log.read_text()}"
+        assert time.monotonic() - t0 < 60, f"no worker process in 60 s\n{log.read_text()}"
+        time.sleep(0.01)
+    os.killpg(proc.pid, signal.SIGINT)
+    rc = finish(proc, log)
+    text = log.read_text()
+    assert rc == 130 and "stopped by SIGINT" in text and "no case finished" in text, text
+    only_the_runners_lines(text)
+    assert not out.exists() and not pathlib.Path(f"{out}.journal").exists()
 
 
 def test_set_on_the_command_line(fmu_path, tmp_path):

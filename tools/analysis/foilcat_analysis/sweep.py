@@ -63,7 +63,8 @@ Exit status (EXIT_*): 0 the complete table is written (cases that failed,
 were refused or timed out included: see `status`), 1 the cluster cannot be
 reached, 2 a bad sweep file or command line (also a journal without
 --resume, or of another FMU), 3 --out (or its journal) cannot be written, 4
-every worker is gone, 130 / 143 stopped by SIGINT (Ctrl-C) / SIGTERM.
+every worker is gone, 130 / 143 stopped by SIGINT (Ctrl-C) / SIGTERM. A
+stop prints the runner's own lines only: what ended the run, what was kept.
 """
 
 import argparse
@@ -73,6 +74,7 @@ import hashlib
 import io
 import itertools
 import json
+import logging
 import math
 import os
 import pathlib
@@ -751,6 +753,13 @@ class Progress:
                               f"{row['status']}{note}\n")
         self.stream.flush()
 
+    def end(self):
+        """Ends the bar's line on a terminal when the run stops short of the
+        last case, so that the runner's message is a line of its own."""
+        if self.enabled and self.tty and self.done < self.total:
+            self.stream.write("\n")
+            self.stream.flush()
+
 
 def _pickle_by_value():
     """Sends this module and the package's modules a case runs (the fmpy
@@ -768,11 +777,107 @@ def _pickle_by_value():
                 pass
 
 
-def _ignore_sigint():
-    """On a worker of the local cluster (in its main thread, where its event
-    loop runs): Ctrl-C on a terminal reaches the whole process group, and
-    the runner stops the cluster itself."""
-    signal.signal(signal.SIGINT, signal.SIG_IGN)
+# distributed's loggers that report what a stop of the local cluster does:
+# in this process (the scheduler and the nannies run here) the nannies'
+# "Worker process still alive after 4.0 seconds, killing" (a case busy in the
+# FMU's C code), and, for workers killed by a SIGTERM to the whole process
+# group, the nannies' "Restarting worker", the scheduler's "Removing worker
+# ... caused the cluster to lose already computed task(s)" and its errors
+# "broadcast to ... failed" (the runner's last call to the workers); on a
+# worker, "Async instruction for <Task ... execute(...)> ended with
+# CancelledError", one per running case.
+RUNNER_STOP_LOGGERS = ("distributed.nanny", "distributed.scheduler")
+WORKER_STOP_LOGGERS = ("distributed.worker.state_machine",)
+
+
+def _silence(names):
+    """The loggers `names` say nothing short of CRITICAL; returns their
+    levels before."""
+    levels = {}
+    for name in names:
+        logger = logging.getLogger(name)
+        levels[name] = logger.level
+        logger.setLevel(logging.CRITICAL)
+    return levels
+
+
+def _quiet_worker_stop():
+    """On a worker of the local cluster, right before the runner closes it:
+    the case it runs is dropped, the runner's doing, not news."""
+    _silence(WORKER_STOP_LOGGERS)
+
+
+class _Stop:
+    """How run_sweep stops. SIGINT and SIGTERM are noted, from its making
+    until end(), and raised as Stopped by check(), which run_sweep calls
+    between its calls to the cluster: raised in the middle of one
+    (distributed's sync()), an exception leaves it half done (a cluster half
+    started or half closed, a callback behind that prints its traceback).
+    From the first signal, or begin(), the stop is under way, and the
+    RUNNER_STOP_LOGGERS are silenced until end(): what they would report is
+    what the stop does. Before it, they report as ever."""
+
+    def __init__(self):
+        self.came, self.levels = [], None
+        self.handlers = {sig: signal.signal(sig, self._note) for sig in EXIT_SIGNAL}
+
+    def _note(self, signum, frame):
+        self.came.append(signum)
+        self.begin()
+
+    def begin(self):
+        if self.levels is None:
+            self.levels = _silence(RUNNER_STOP_LOGGERS)
+
+    def check(self):
+        if self.came:
+            raise Stopped(self.came[0])
+
+    def end(self):
+        for sig, handler in self.handlers.items():
+            signal.signal(sig, handler if handler is not None else signal.SIG_DFL)
+        for name, level in (self.levels or {}).items():
+            logging.getLogger(name).setLevel(level)
+
+
+@contextlib.contextmanager
+def _sigint_blocked_in_workers():
+    """While the local cluster starts: SIGINT blocked in this thread, and so
+    in the cluster's thread that it starts, in the threads that one starts
+    to spawn the worker processes, and in those processes (a thread's signal
+    mask is inherited by the threads it starts, and through fork and exec):
+    no worker, nor one its nanny restarts, takes the Ctrl-C that a terminal
+    sends to the whole process group (one would die half-started with a
+    traceback, or cancel its work); the runner stops them itself. The runner
+    takes it still: in another of its threads, or in this one once unblocked
+    (_Stop notes it). Multiprocessing's resource tracker, which the cluster
+    needs, unblocks SIGINT in the thread that starts it: it is started here,
+    before the block, so that the cluster's thread does not."""
+    if not hasattr(signal, "pthread_sigmask"):  # not POSIX
+        yield
+        return
+    from multiprocessing import resource_tracker
+
+    resource_tracker.ensure_running()
+    old = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
+    try:
+        yield
+    finally:
+        signal.pthread_sigmask(signal.SIG_SETMASK, old)
+
+
+def _close(client, cluster, stop):
+    """Closes the client, then the local cluster (`cluster` None: a
+    scheduler's, whose workers go on), the stop under way (_Stop.begin):
+    the cases still running are dropped quietly, on the workers too."""
+    stop.begin()
+    if client is not None and cluster is not None:
+        with contextlib.suppress(OSError):  # the cluster gone: nothing to quiet there
+            client.run(_quiet_worker_stop, on_error="ignore")
+    if client is not None:
+        client.close()
+    if cluster is not None:
+        cluster.close()
 
 
 def _executing(dask_worker):
@@ -788,20 +893,30 @@ def run_sweep(cases, fmu, scheduler=None, workers=None, ship_fmu=False, progress
     thread each. A case past case_limit(case, case_timeout) from its start on
     a worker is a `timeout` row: its future cancelled, its worker restarted.
     Raises WorkersLost when no worker is left for `worker_grace` seconds,
-    KeyboardInterrupt (Stopped for SIGTERM) as it comes; the rows finished
-    until then have gone to on_row."""
+    Stopped for SIGINT or SIGTERM: at once while it connects to `scheduler`,
+    then at its next look at the cluster (_Stop); the rows finished
+    until then have gone to on_row. Whatever ends the run, what it started
+    is closed, quietly (_close)."""
     from distributed import Client, LocalCluster, wait
 
     _pickle_by_value()
-    cluster = None
-    if scheduler is None:
-        cluster = LocalCluster(n_workers=workers or os.cpu_count() or 1, threads_per_worker=1,
-                               processes=True, dashboard_address=":0")
-        client = Client(cluster)
-        client.run(_ignore_sigint, on_error="ignore")
-    else:
+    client = cluster = bar = None
+    if scheduler is not None:  # nothing started yet: a signal stops the connection at once
         client = Client(scheduler, timeout="20s")
+    stop = _Stop()
     try:
+        if scheduler is None:
+            with _sigint_blocked_in_workers():
+                try:
+                    cluster = LocalCluster(n_workers=workers or os.cpu_count() or 1,
+                                           threads_per_worker=1, processes=True,
+                                           dashboard_address=":0")
+                finally:
+                    # a SIGTERM while it started ends the run, also when the
+                    # start failed (SIGTERM to the process group kills the
+                    # starting workers)
+                    stop.check()
+            client = Client(cluster)
         if ship_fmu:
             data = pathlib.Path(fmu).read_bytes()
             ref = client.scatter(("fmu-bytes", hashlib.sha256(data).hexdigest(), data),
@@ -832,6 +947,9 @@ def run_sweep(cases, fmu, scheduler=None, workers=None, ship_fmu=False, progress
                 except Exception as e:  # the worker died (KilledWorker) or similar
                     row = failed_row(futures[fut], f"{type(e).__name__}: {e}")
                 finish(fut, row)
+            # a signal that came stops here, before a look at workers it may
+            # have killed (SIGTERM to the process group)
+            stop.check()
             now = time.monotonic()
             if not pending or now - last_look < POLL:
                 continue
@@ -858,8 +976,6 @@ def run_sweep(cases, fmu, scheduler=None, workers=None, ship_fmu=False, progress
                     fut.cancel()
                     restarted = client.restart_workers([address], timeout=60,
                                                        raise_for_error=False)
-                    if cluster is not None:
-                        client.run(_ignore_sigint, on_error="ignore")
                     how = ("its worker restarted" if restarted.get(address) == "OK" else
                            f"its worker {address} could not be restarted "
                            f"({restarted.get(address)}: no nanny?) and may run on")
@@ -868,12 +984,23 @@ def run_sweep(cases, fmu, scheduler=None, workers=None, ship_fmu=False, progress
                                            TIMEOUT, now - t0))
         return rows
     finally:
-        client.close()
-        if cluster is not None:
-            cluster.close()
+        if bar is not None:
+            bar.end()
+        try:
+            _close(client, cluster, stop)
+        finally:
+            stop.end()
 
 
 def main(argv=None):
+    try:
+        return _main(argv)
+    except KeyboardInterrupt:  # before _run takes the signals: nothing started yet
+        print("sweep: stopped by SIGINT", file=sys.stderr)
+        return EXIT_SIGNAL[signal.SIGINT]
+
+
+def _main(argv):
     ap = argparse.ArgumentParser(description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("sweep", help="the sweep file (TOML)")
@@ -1019,7 +1146,9 @@ def _run(a, sweep, cases, fail):
 
     # A signal between the journal's line and the row kept here would leave
     # the table one row short of the journal: while a row is recorded the
-    # handler only notes the signal, raised once the row is in both.
+    # handler only notes the signal, raised once the row is in both. (While
+    # run_sweep runs, its own handlers (_Stop) note every signal and raise
+    # it between two rows.)
     recording, noted = [False], []
 
     def add(case, row):
