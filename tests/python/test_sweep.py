@@ -563,6 +563,21 @@ def test_ctrl_c_while_the_local_cluster_starts(fmu_path, tmp_path):
     assert not out.exists() and not pathlib.Path(f"{out}.journal").exists()
 
 
+def test_ctrl_c_before_a_command_runs(monkeypatch, capsys):
+    """Ctrl-C while the command line imports the command's module (the
+    sweep's: distributed, fmpy), before the sweep takes signals itself: one
+    line in the command's name and status 130, as the runner's own stop,
+    not a traceback; so for every command."""
+    from foilcat_analysis import cli
+
+    def interrupted(name):
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(cli.importlib, "import_module", interrupted)
+    assert cli.main(["sweep", "any.toml"]) == 130
+    assert capsys.readouterr().err == "sweep: stopped by SIGINT\n"
+
+
 def test_set_on_the_command_line(fmu_path, tmp_path):
     """--set NAME=VALUE sets an FMU variable in every case after the file's
     (the cases' master commands show it, replacing the file's value); a

@@ -6,6 +6,7 @@ Each command is one module's main(); `foilcat-analysis COMMAND --help`
 describes its arguments."""
 
 import importlib
+import signal
 import sys
 
 # command: (module, its entry function, whether the command name is passed on, summary)
@@ -35,7 +36,20 @@ def usage(out):
 
 
 def main(argv=None):
+    """Runs the command; a Ctrl-C that the command does not take itself
+    (while Python imports it, or in the middle of its work) ends it with one
+    line and status 130, as the C master's, not a traceback."""
     argv = sys.argv[1:] if argv is None else list(argv)
+    try:
+        return _run(argv)
+    except KeyboardInterrupt as e:
+        signum = getattr(e, "signum", signal.SIGINT)  # a command's own may say which signal
+        who = argv[0] if argv and argv[0] in COMMANDS else "foilcat-analysis"
+        print(f"{who}: stopped by {signal.Signals(signum).name}", file=sys.stderr)
+        return 128 + signum
+
+
+def _run(argv):
     if not argv or argv[0] in ("-h", "--help"):
         usage(sys.stdout if argv else sys.stderr)
         return 0 if argv else 2

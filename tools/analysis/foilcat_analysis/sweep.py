@@ -993,14 +993,6 @@ def run_sweep(cases, fmu, scheduler=None, workers=None, ship_fmu=False, progress
 
 
 def main(argv=None):
-    try:
-        return _main(argv)
-    except KeyboardInterrupt:  # before _run takes the signals: nothing started yet
-        print("sweep: stopped by SIGINT", file=sys.stderr)
-        return EXIT_SIGNAL[signal.SIGINT]
-
-
-def _main(argv):
     ap = argparse.ArgumentParser(description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("sweep", help="the sweep file (TOML)")
