@@ -421,13 +421,20 @@ def start(args, log):
                                 stderr=subprocess.STDOUT, start_new_session=True)
 
 
+# what distributed may say on a loaded machine whatever the sweep does (its
+# event loop held up by the 2 shared cores): not the stop's
+LOAD_LINES = ("Event loop was unresponsive", "full garbage collections took")
+
+
 def only_the_runners_lines(text):
-    """What a stopped sweep printed is the runner's own lines ("sweep: ..."):
-    nothing of distributed's (a cancelled case's CancelledError, a nanny's
-    warnings, a traceback)."""
+    """What a stopped sweep printed from the signal on is the runner's own
+    lines ("sweep: ..."): nothing of distributed's (a cancelled case's
+    CancelledError, a nanny's warnings, a traceback), but what a loaded
+    machine makes it say at any time (LOAD_LINES)."""
+    lines = [x for x in text.splitlines() if not any(m in x for m in LOAD_LINES)]
     for bad in ("Traceback", "CancelledError", "Task was destroyed", "distributed."):
-        assert bad not in text, text
-    assert all(x.startswith("sweep: ") for x in text.splitlines()), text
+        assert not any(bad in x for x in lines), text
+    assert all(x.startswith("sweep: ") for x in lines), text
 
 
 def wait_rows(out, proc, n, log, timeout=120):
@@ -497,6 +504,7 @@ def test_interrupted_sweep_keeps_its_rows_and_resumes(sig, fmu_path, tmp_path):
     args = [f, "--fmu", fmu_path, "--workers", 2, "--out", out, "--no-progress"]
     proc = start(args, log)
     wait_rows(out, proc, 2, log)
+    before = len(log.read_text())
     if sig == signal.SIGINT:
         os.killpg(proc.pid, sig)
     else:
@@ -504,7 +512,7 @@ def test_interrupted_sweep_keeps_its_rows_and_resumes(sig, fmu_path, tmp_path):
     rc = finish(proc, log)
     text = log.read_text()
     assert rc == {signal.SIGINT: 130, signal.SIGTERM: 143}[sig], text
-    only_the_runners_lines(text)
+    only_the_runners_lines(text[before:])
     assert f"stopped by {sig.name}" in text and "--resume" in text, text
     held = {r["row"]["case"]: r["row"] for r in journal_rows(out)}
     assert 2 <= len(held) < 8, text
@@ -616,7 +624,7 @@ def test_signal_while_a_row_is_recorded(fmu_path, tmp_path, monkeypatch):
         if case["case"] == 1:
             os.kill(os.getpid(), signal.SIGTERM)
 
-    def fake_run_sweep(cases, fmu, scheduler, workers, ship_fmu, progress, on_row, *rest):
+    def fake_run_sweep(cases, fmu, scheduler, workers, ship_fmu, progress, on_row, *rest, **options):
         for c in cases:
             on_row(c, dict(c, status="ok", error=""))
 
@@ -634,7 +642,7 @@ def test_summary_counts_in_words(fmu_path, tmp_path, monkeypatch, capsys):
     faked: the wording is the runner's."""
     stop_after = [None]
 
-    def fake_run_sweep(cases, fmu, scheduler, workers, ship_fmu, progress, on_row, *rest):
+    def fake_run_sweep(cases, fmu, scheduler, workers, ship_fmu, progress, on_row, *rest, **options):
         for c in cases:
             on_row(c, dict(c, status="ok", error=""))
             if stop_after[0] == c["case"]:

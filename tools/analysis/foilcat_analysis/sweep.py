@@ -815,10 +815,13 @@ class _Stop:
     started or half closed, a callback behind that prints its traceback).
     From the first signal, or begin(), the stop is under way, and the
     RUNNER_STOP_LOGGERS are silenced until end(): what they would report is
-    what the stop does. Before it, they report as ever."""
+    what the stop does. Before it, they report as ever. end() leaves the
+    signals to the handlers before, or ignored (`ignore_after`: for a caller
+    that writes what finished once run_sweep is done, and must not be cut
+    short there)."""
 
-    def __init__(self):
-        self.came, self.levels = [], None
+    def __init__(self, ignore_after=False):
+        self.came, self.levels, self.ignore_after = [], None, ignore_after
         self.handlers = {sig: signal.signal(sig, self._note) for sig in EXIT_SIGNAL}
 
     def _note(self, signum, frame):
@@ -835,7 +838,8 @@ class _Stop:
 
     def end(self):
         for sig, handler in self.handlers.items():
-            signal.signal(sig, handler if handler is not None else signal.SIG_DFL)
+            signal.signal(sig, signal.SIG_IGN if self.ignore_after else
+                          handler if handler is not None else signal.SIG_DFL)
         for name, level in (self.levels or {}).items():
             logging.getLogger(name).setLevel(level)
 
@@ -871,13 +875,17 @@ def _close(client, cluster, stop):
     scheduler's, whose workers go on), the stop under way (_Stop.begin):
     the cases still running are dropped quietly, on the workers too."""
     stop.begin()
-    if client is not None and cluster is not None:
-        with contextlib.suppress(OSError):  # the cluster gone: nothing to quiet there
-            client.run(_quiet_worker_stop, on_error="ignore")
-    if client is not None:
-        client.close()
-    if cluster is not None:
-        cluster.close()
+    try:
+        if client is not None and cluster is not None:
+            with contextlib.suppress(OSError):  # the cluster gone: nothing to quiet there
+                client.run(_quiet_worker_stop, on_error="ignore")
+    finally:
+        try:
+            if client is not None:
+                client.close()
+        finally:
+            if cluster is not None:
+                cluster.close()
 
 
 def _executing(dask_worker):
@@ -886,7 +894,7 @@ def _executing(dask_worker):
 
 
 def run_sweep(cases, fmu, scheduler=None, workers=None, ship_fmu=False, progress=True,
-              on_row=None, case_timeout=None, worker_grace=WORKER_GRACE):
+              on_row=None, case_timeout=None, worker_grace=WORKER_GRACE, ignore_signals_after=False):
     """Runs the cases on Dask and returns their rows (in the order they
     finished), calling on_row(case, row) as each finishes. scheduler None: a
     LocalCluster of `workers` processes (default: the number of cores), one
@@ -896,26 +904,28 @@ def run_sweep(cases, fmu, scheduler=None, workers=None, ship_fmu=False, progress
     Stopped for SIGINT or SIGTERM: at once while it connects to `scheduler`,
     then at its next look at the cluster (_Stop); the rows finished
     until then have gone to on_row. Whatever ends the run, what it started
-    is closed, quietly (_close)."""
+    is closed, quietly (_close); then SIGINT and SIGTERM go back to the
+    handlers before, or are ignored with ignore_signals_after. It takes the
+    signals, so it runs in the main thread."""
     from distributed import Client, LocalCluster, wait
 
     _pickle_by_value()
-    client = cluster = bar = None
-    if scheduler is not None:  # nothing started yet: a signal stops the connection at once
-        client = Client(scheduler, timeout="20s")
-    stop = _Stop()
+    client = cluster = bar = stop = None
     try:
+        if scheduler is not None:  # nothing started yet: a signal stops the connection at once
+            client = Client(scheduler, timeout="20s")
+        stop = _Stop(ignore_signals_after)
         if scheduler is None:
-            with _sigint_blocked_in_workers():
-                try:
+            try:
+                with _sigint_blocked_in_workers():
                     cluster = LocalCluster(n_workers=workers or os.cpu_count() or 1,
                                            threads_per_worker=1, processes=True,
                                            dashboard_address=":0")
-                finally:
-                    # a SIGTERM while it started ends the run, also when the
-                    # start failed (SIGTERM to the process group kills the
-                    # starting workers)
-                    stop.check()
+            finally:
+                # a signal while it started (a SIGINT comes once the mask is
+                # lifted) ends the run, also when the start failed (SIGTERM to
+                # the process group kills the starting workers)
+                stop.check()
             client = Client(cluster)
         if ship_fmu:
             data = pathlib.Path(fmu).read_bytes()
@@ -984,12 +994,18 @@ def run_sweep(cases, fmu, scheduler=None, workers=None, ship_fmu=False, progress
                                            TIMEOUT, now - t0))
         return rows
     finally:
-        if bar is not None:
-            bar.end()
         try:
-            _close(client, cluster, stop)
+            if bar is not None:
+                bar.end()
         finally:
-            stop.end()
+            try:
+                if stop is not None:
+                    _close(client, cluster, stop)
+                elif client is not None:  # _Stop() itself failed
+                    client.close()
+            finally:
+                if stop is not None:
+                    stop.end()
 
 
 def main(argv=None):
@@ -1165,8 +1181,11 @@ def _run(a, sweep, cases, fail):
     try:
         try:
             if todo:
+                # from its end on, signals are ignored (below): a second one
+                # right after the first would cut the writing short
                 run_sweep(todo, sweep["fmu"], a.scheduler, a.workers, a.ship_fmu,
-                          not a.no_progress, add, a.case_timeout, a.worker_grace)
+                          not a.no_progress, add, a.case_timeout, a.worker_grace,
+                          ignore_signals_after=True)
         except KeyboardInterrupt as e:
             signum = e.signum if isinstance(e, Stopped) else signal.SIGINT
             code, why = EXIT_SIGNAL[signum], f"stopped by {signal.Signals(signum).name}"
