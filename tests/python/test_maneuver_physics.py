@@ -11,19 +11,26 @@ independently of the code:
   mirror each other;
 - kinematics of the steady turn: the mean speed there is the yaw rate times
   the radius, 360 deg taking the time of one circle of the steady diameter;
+- a zigzag's rudder is reversed where the heading reaches the checking
+  heading, not at the next communication point: its overshoots do not
+  depend on the communication step;
 - the hull's maneuvering derivatives and the rudders' lift are
   speed-independent (non-dimensional), so the tactical diameter in boat
   lengths hardly changes with speed (docs/maneuvers.md#bare-hull-turning).
 
 The values themselves are pinned by the reference results (tests/reference)."""
 
+import contextlib
+import io
 import json
 import math
 import subprocess
+import zipfile
 
+import numpy as np
 import pytest
 
-from foilcat_analysis import configuration
+from foilcat_analysis import configuration, fmpy_driver
 from foilcat_analysis.files import read_csv
 from foilcat_analysis.metrics import first_crossing, relative_heading_deg
 
@@ -102,3 +109,67 @@ def test_zigzags_mirror(master_path, fmu_path):
     for key in ("first_overshoot", "second_overshoot", "initial_turning_time",
                 "time_to_check_yaw", "period"):
         assert port[key] > 0 and stbd[key] == pytest.approx(port[key], rel=1e-3), key
+
+
+def test_zigzag_reversals_at_the_checking_heading(master_path, fmu_path, tmp_path):
+    """Each reversal has a row of its own where psi_r is the checking heading
+    to 1e-6 deg, off the 0.05 s grid, and the rudder turns from there."""
+    out = tmp_path / "zz.csv"
+    run(master_path, fmu_path, "zigzag", "--rudder", "20", "--heading", "20",
+        "--speed", "7.717", out=out)
+    s = read_csv(out)
+    t, rudder = s["time"], s["rudder.angle"]
+    ie = int(np.argmax(t >= 20.0 - 1e-9))  # the execute
+    psi_r = relative_heading_deg(s["attitude.yaw"], ie)
+    i, sign = ie, 1.0
+    for j in range(4):
+        i = i + int(np.argmax(sign * psi_r[i:] >= 20.0))  # the first row at the checking heading
+        assert 0.0 <= sign * psi_r[i] - 20.0 <= 1e-6, (j, t[i], psi_r[i])
+        assert abs(t[i] / 0.05 - round(t[i] / 0.05)) > 1e-6, (j, t[i])  # off the grid
+        assert t[i + 1] == pytest.approx(0.05 * math.ceil(t[i] / 0.05), abs=1e-9)  # then back on it
+        # the rudder had reached the last order; it now moves to the other side
+        assert sign * rudder[i] == pytest.approx(math.radians(20.0), abs=1e-4), j
+        assert sign * (rudder[i + 1] - rudder[i]) < 0.0, j
+        sign = -sign
+
+
+def test_zigzag_independent_of_the_step(master_path, fmu_path):
+    """The 20/20 zigzag at a 0.2 s communication step measures what it does
+    at 0.05 s: a reversal at the next point after the crossing would come up
+    to a step late, and the overshoots would grow by some degrees."""
+    args = ("zigzag", "--rudder", "20", "--heading", "20", "--speed", "7.717")
+    fine = run(master_path, fmu_path, *args)
+    coarse = run(master_path, fmu_path, *args, "--step", "0.2")
+    for key in ("first_overshoot", "second_overshoot"):
+        assert coarse[key] == pytest.approx(fine[key], abs=0.01), key
+    for key in ("period", "time_to_check_yaw"):
+        assert coarse[key] == pytest.approx(fine[key], abs=0.005), key
+
+
+def test_zigzag_without_fmu_states_says_so(master_path, fmu_path, tmp_path):
+    """An FMU that cannot get and set its state gets its reversals at the
+    next communication point, and both drivers say how far past the checking
+    heading each one was: never silently late."""
+    plain = tmp_path / "no-states.fmu"
+    with zipfile.ZipFile(fmu_path) as src, zipfile.ZipFile(plain, "w", zipfile.ZIP_DEFLATED) as dst:
+        for item in src.infolist():
+            data = src.read(item)
+            if item.filename == "modelDescription.xml":
+                data = data.replace(b'canGetAndSetFMUstate="true"', b'canGetAndSetFMUstate="false"')
+                assert b'canGetAndSetFMUstate="false"' in data
+            dst.writestr(item, data)
+    args = ["zigzag", "--rudder", "20", "--heading", "20", "--speed", "7.717", "--fmu", str(plain),
+            "--json"]
+    r = subprocess.run([master_path, *args], capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stderr
+    late = [line for line in r.stderr.splitlines() if "the crossing was not located" in line]
+    assert len(late) == 4, r.stderr
+    assert "reversal 1 at t=" in late[0] and "deg past the checking heading" in late[0]
+    located = run(master_path, fmu_path, "zigzag", "--rudder", "20", "--heading", "20",
+                  "--speed", "7.717")
+    assert json.loads(r.stdout)["first_overshoot"] > located["first_overshoot"] + 0.3
+    # the fmpy driver likewise
+    err = io.StringIO()
+    with contextlib.redirect_stderr(err):
+        fmpy_driver.run_zigzag(str(plain), speed=7.717)
+    assert err.getvalue().count("the crossing was not located") == 4, err.getvalue()

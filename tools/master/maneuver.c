@@ -81,6 +81,14 @@ int fcm_zigzag_prepare(fcm_context *ctx, char *err, size_t errlen)
 /* The master's rudder logic, one call per communication point. psi_r is
  * followed sample by sample with the same arithmetic as the analysis
  * (fcm_unwrap_next, fcm_relative_deg), so both see the same reversals. */
+/* A zigzag's rudder is reversed where the heading is at most this far past
+ * the checking heading, deg (the runner locates the crossing, sim.h); a
+ * reversal more than FCM_ZIGZAG_LATE past it is reported on stderr (the
+ * location stops short of EVENT_TOL only where the solver's own error, with
+ * a long step, is larger) */
+#define FCM_ZIGZAG_EVENT_TOL 1e-6
+#define FCM_ZIGZAG_LATE 1e-3
+
 typedef struct {
     fcm_maneuver_args m;
     double t_exec_tol;  /* "at or after t_e" up to rounding of the time grid */
@@ -92,6 +100,7 @@ typedef struct {
     size_t i_exec;
     double unwrapped_exec;
     double psi_r_prev;
+    double psi_r_step;  /* the change of psi_r over the last step, deg */
     int sense;          /* zigzag: +1 heading for +HEADING, -1 for -HEADING */
     size_t reversals;
     double command;     /* rad */
@@ -134,13 +143,42 @@ static int fcm_maneuver_at_point(void *user, const fcm_series *s, double *values
          * the extremum then has a sample on either side */
         if (st->sense * (psi_r - st->psi_r_prev) > 0.0) *stop = 1;
     } else if (st->sense * psi_r >= st->m.heading_deg) {
+        double past = st->sense * psi_r - st->m.heading_deg;
+        if (past > FCM_ZIGZAG_LATE)
+            fprintf(stderr,
+                    "foilcat zigzag: reversal %zu at t=%.9g s, %.3g deg past the checking heading: "
+                    "the crossing was not located (the heading changed faster than the "
+                    "communication step allows for; a shorter --step)\n",
+                    st->reversals + 1, t, past);
         st->command = -st->command;
         st->sense = -st->sense;
         st->reversals++;
     }
+    st->psi_r_step = psi_r - st->psi_r_prev;
     st->psi_r_prev = psi_r;
     values[0] = st->command;
     return 0;
+}
+
+/* The zigzag's event: the heading reaching the checking heading it awaits,
+ * g = sense psi_r - HEADING (deg), from the last row (the row being tried,
+ * not yet seen by fcm_maneuver_at_point, or the last one it saw). */
+static double fcm_zigzag_event(void *user, const fcm_series *s)
+{
+    const fcm_maneuver_state *st = user;
+    size_t i = s->n_rows - 1;
+    double u = i < st->row ? st->unwrapped
+                           : fcm_unwrap_next(st->unwrapped, st->yaw[i - 1], st->yaw[i]);
+    return st->sense * fcm_relative_deg(u, st->unwrapped_exec) - st->m.heading_deg;
+}
+
+/* The next step may reach the checking heading: the heading is within three
+ * times its last step's change, and 0.1 deg, of it. */
+static int fcm_zigzag_watch(void *user, const fcm_series *s)
+{
+    const fcm_maneuver_state *st = user;
+    if (!st->executed || st->reversals >= 4) return 0;
+    return fcm_zigzag_event(user, s) + 3.0 * fabs(st->psi_r_step) + 0.1 >= 0.0;
 }
 
 static int fcm_maneuver_run(fcm_context *ctx, fcm_report *rep, int zigzag, char *err,
@@ -157,7 +195,13 @@ static int fcm_maneuver_run(fcm_context *ctx, fcm_report *rep, int zigzag, char 
     if (st.rudder_rad < -1.5707963267948966) st.rudder_rad = -1.5707963267948966;
     st.sense = st.m.rudder_deg < 0.0 ? -1 : 1; /* the side of the first checking heading */
     static const char *const inputs[] = {"rudder.command"};
-    fcm_controller ctl = {inputs, 1, fcm_maneuver_at_point, &st};
+    fcm_controller ctl = {inputs, 1, fcm_maneuver_at_point, &st, NULL, NULL, 0.0, 0};
+    if (zigzag) {
+        ctl.watch = fcm_zigzag_watch;
+        ctl.event = fcm_zigzag_event;
+        ctl.event_tol = FCM_ZIGZAG_EVENT_TOL;
+        ctl.max_events = 4;
+    }
     fcm_series s;
     if (fcm_run_default(ctx, &ctl, &s, err, errlen) != 0) return -1;
     const double *x = fcm_column(&s, "position.x", err, errlen);

@@ -224,7 +224,7 @@ static int fcm_polar_sail(fcm_context *ctx, const fcm_polar_rule *rule, fcm_pola
     fcm_polar_watch watch;
     memset(&watch, 0, sizeof watch);
     watch.rule = rule;
-    fcm_controller ctl = {NULL, 0, fcm_polar_at_point, &watch};
+    fcm_controller ctl = {NULL, 0, fcm_polar_at_point, &watch, NULL, NULL, 0.0, 0};
     fcm_run_config cfg = {0.0, ctx->stop, ctx->step, ctx->opt->log, ctx->assign, &ctl,
                           fcm_polar_outputs, ctx->interrupt};
     fcm_series s;

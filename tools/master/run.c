@@ -115,7 +115,7 @@ int fcm_run_run(fcm_context *ctx, fcm_report *rep, char *err, size_t errlen)
     }
     free(v0);
     fcm_run_inputs_state st = {in, tol};
-    fcm_controller ctl = {(const char *const *)in->names, in->n_cols, fcm_run_at_point, &st};
+    fcm_controller ctl = {(const char *const *)in->names, in->n_cols, fcm_run_at_point, &st, NULL, NULL, 0.0, 0};
     fcm_series s;
     if (fcm_run_default(ctx, &ctl, &s, err, errlen) != 0) return -1;
     size_t n = s.n_rows;

@@ -318,6 +318,24 @@ static void fcm_group_free(fcm_vr_group *g)
     free(g->vr);
 }
 
+/* fmi2DoStep from t to t1; 0, or -1 with the reason (and the FMU's last
+ * successful time when it discarded the step) */
+static int fcm_step(const fcm_fmi2 *f, fmi2Component c, double t, double t1, const fcm_log_env *log,
+                    char *err, size_t errlen)
+{
+    fmi2Status st = f->DoStep(c, t, t1 - t, fmi2True);
+    if (st <= fmi2Warning) return 0;
+    fmi2Real last = NAN;
+    if (st == fmi2Discard && f->GetRealStatus(c, fmi2LastSuccessfulTime, &last) <= fmi2Warning)
+        fcm_seterr(err, errlen,
+                   "fmi2DoStep returned %s at t=%.9g (h=%.9g; last successful time %.9g)%s%s",
+                   fcm_status_name(st), t, t1 - t, last, log->last[0] ? ": " : "", log->last);
+    else
+        fcm_seterr(err, errlen, "fmi2DoStep returned %s at t=%.9g (h=%.9g)%s%s",
+                   fcm_status_name(st), t, t1 - t, log->last[0] ? ": " : "", log->last);
+    return -1;
+}
+
 int fcm_run(const fcm_fmu *fmu, const fcm_run_config *cfg, fcm_series *out, char *err,
             size_t errlen)
 {
@@ -359,7 +377,7 @@ int fcm_run(const fcm_fmu *fmu, const fcm_run_config *cfg, fcm_series *out, char
     size_t n_out = 0;
     for (size_t i = 0; i < fmu->n_variables; i++)
         if (fcm_recorded(cfg, &fmu->variables[i])) n_out++;
-    s.cap_rows = nsteps + 1;
+    s.cap_rows = nsteps + 1 + (cfg->control != NULL ? cfg->control->max_events : 0);
     s.cols = malloc((n_out ? n_out : 1) * sizeof *s.cols);
     s.time = malloc(s.cap_rows * sizeof *s.time);
     s.data = malloc((n_out ? n_out : 1) * s.cap_rows * sizeof *s.data);
@@ -419,6 +437,7 @@ int fcm_run(const fcm_fmu *fmu, const fcm_run_config *cfg, fcm_series *out, char
     }
     rec.c = c;
     fmi2Status st;
+    fmi2FMUstate snap = NULL; /* the state before a watched step */
 #define FCM_CHECK(call, fname, t)                                                          \
     do {                                                                                   \
         st = (call);                                                                       \
@@ -443,13 +462,18 @@ int fcm_run(const fcm_fmu *fmu, const fcm_run_config *cfg, fcm_series *out, char
     FCM_CHECK(f->ExitInitializationMode(c), "fmi2ExitInitializationMode", cfg->start);
     if (fcm_record(&rec, &s, cfg->start, err, errlen, &log) != 0) goto free_instance;
     double t_end = cfg->stop;
-    for (size_t k = 0; k < nsteps; k++) {
-        double tk = cfg->start + (double)k * cfg->step;
+    const int locate = ctl != NULL && ctl->watch != NULL && ctl->event != NULL &&
+                       ctl->max_events > 0 && fmu->can_get_set_state && fmu->can_variable_step;
+    size_t events = 0;
+    double tk = cfg->start;
+    for (size_t k = 0; k < nsteps;) {
         double tk1 = (k + 1 == nsteps) ? cfg->stop : cfg->start + (double)(k + 1) * cfg->step;
         if (cfg->interrupt != NULL && *cfg->interrupt != 0) {
             fcm_seterr(err, errlen, "interrupted at t=%.9g of %.9g s", tk, cfg->stop);
             goto free_instance;
         }
+        int watched = 0;
+        double g0 = 0.0;
         if (ctl != NULL) {
             int stop = 0;
             for (size_t j = 0; j < ctl->n_inputs; j++) ctl_values[j] = NAN;
@@ -469,31 +493,65 @@ int fcm_run(const fcm_fmu *fmu, const fcm_run_config *cfg, fcm_series *out, char
                     goto free_instance;
                 }
             }
+            if (locate && events < ctl->max_events && ctl->watch(ctl->user, &s)) {
+                g0 = ctl->event(ctl->user, &s);
+                watched = g0 < 0.0;
+                if (watched) FCM_CHECK(f->GetFMUstate(c, &snap), "fmi2GetFMUstate", tk);
+            }
         }
-        st = f->DoStep(c, tk, tk1 - tk, fmi2True);
-        if (st > fmi2Warning) {
-            fmi2Real last = NAN;
-            if (st == fmi2Discard &&
-                f->GetRealStatus(c, fmi2LastSuccessfulTime, &last) <= fmi2Warning)
-                fcm_seterr(err, errlen,
-                           "fmi2DoStep returned %s at t=%.9g (h=%.9g; last successful time "
-                           "%.9g)%s%s",
-                           fcm_status_name(st), tk, tk1 - tk, last, log.last[0] ? ": " : "",
-                           log.last);
-            else
-                fcm_seterr(err, errlen, "fmi2DoStep returned %s at t=%.9g (h=%.9g)%s%s",
-                           fcm_status_name(st), tk, tk1 - tk, log.last[0] ? ": " : "",
-                           log.last);
-            goto free_instance;
-        }
+        if (fcm_step(f, c, tk, tk1, &log, err, errlen) != 0) goto free_instance;
         if (fcm_record(&rec, &s, tk1, err, errlen, &log) != 0) goto free_instance;
+        double g1 = watched ? ctl->event(ctl->user, &s) : 0.0;
+        if (!(watched && g1 > ctl->event_tol)) {
+            tk = tk1;
+            k++;
+            continue;
+        }
+        /* the event is in (tk, tk1]: regula falsi from the state at tk,
+         * keeping the bracket [a, b] with event(a) < 0 <= event(b) = fb;
+         * ga and gb are the values the Illinois variant halves */
+        double a = tk, ga = g0, b = tk1, gb = g1, fb = g1;
+        int at_b = 1, side = 0;
+        for (int it = 0; it < 60 && fb > ctl->event_tol; it++) {
+            if (!(b - a > 1e-12 * fmax(1.0, fabs(b)))) break;
+            double t = b - gb * (b - a) / (gb - ga);
+            if (!(t > a && t < b)) t = 0.5 * (a + b);
+            FCM_CHECK(f->SetFMUstate(c, snap), "fmi2SetFMUstate", tk);
+            if (fcm_step(f, c, tk, t, &log, err, errlen) != 0) goto free_instance;
+            s.n_rows--;
+            if (fcm_record(&rec, &s, t, err, errlen, &log) != 0) goto free_instance;
+            double g = ctl->event(ctl->user, &s);
+            if (g >= 0.0) {
+                b = t, gb = fb = g, at_b = 1;
+                if (side == 1) ga *= 0.5;
+                side = 1;
+            } else {
+                a = t, ga = g, at_b = 0;
+                if (side == -1) gb *= 0.5;
+                side = -1;
+            }
+        }
+        if (!at_b) { /* the last try fell short: back to the bracket's end past the event */
+            FCM_CHECK(f->SetFMUstate(c, snap), "fmi2SetFMUstate", tk);
+            if (fcm_step(f, c, tk, b, &log, err, errlen) != 0) goto free_instance;
+            s.n_rows--;
+            if (fcm_record(&rec, &s, b, err, errlen, &log) != 0) goto free_instance;
+        }
+        events++;
+        tk = b;
+        if (b == tk1) k++;
     }
     s.wall_time = fcm_now() - wall0;
     s.cpu_time = fcm_os_cpu_seconds() - cpu0;
+    if (snap != NULL) {
+        FCM_CHECK(f->FreeFMUstate(c, &snap), "fmi2FreeFMUstate", t_end);
+        snap = NULL;
+    }
     FCM_CHECK(f->Terminate(c), "fmi2Terminate", t_end);
 #undef FCM_CHECK
     rc = 0;
 free_instance:
+    if (snap != NULL) f->FreeFMUstate(c, &snap);
     f->FreeInstance(c);
 free_buffers:
     free(ctl_values);

@@ -70,6 +70,24 @@ typedef struct {
     int (*at_point)(void *user, const fcm_series *s, double *values, int *stop, char *err,
                     size_t errlen);
     void *user;
+    /* Event location (all optional; zero or NULL: none). An event is where
+     * the event function, computed from the last recorded row, turns from
+     * negative to zero or more: a rudder reversal at its checking heading,
+     * for one. watch, called after at_point, says whether the next step may
+     * reach the event; the runner then takes an FMU state before that step.
+     * When the step ends with event() >= 0, the runner takes it again from
+     * that state, to the time where 0 <= event() <= event_tol (regula falsi,
+     * Illinois variant, on the step's interval), records that point and calls
+     * at_point there: the event gets a row of its own, off the grid, and the
+     * run goes on to the next grid point. watch and event see the row being
+     * tried as the last one, before at_point has seen it; at_point sees only
+     * the rows that stay. At most max_events are located (rows are reserved
+     * for them); with an FMU that cannot get and set its state or step by a
+     * varying step size, none is. */
+    int (*watch)(void *user, const fcm_series *s);
+    double (*event)(void *user, const fcm_series *s);
+    double event_tol;
+    size_t max_events;
 } fcm_controller;
 
 typedef struct {

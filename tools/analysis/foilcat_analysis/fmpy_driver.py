@@ -151,28 +151,91 @@ def simulate(logic, fmu=None, speed=5.0, stop_time=None, step=STEP, foils=None, 
             rows.append(row)
             return row
 
-        t = 0.0
-        row = record(t)
-        observe = getattr(logic, "observe", None)  # a logic that reads every output
-        names = [v.name for v in outs]
-        for k in range(nsteps):
-            if observe is not None:
-                observe(t, row, names)
-            cmd = logic.command_deg(k, t, row[i_yaw])
-            if logic.done:
-                break
-            if cmd is not None:  # None: the rudder order is left as it is
-                slave.setReal([vr_cmd], [cmd * DEG2RAD])
-            t_next = stop_time if k + 1 == nsteps else (k + 1) * step
+        def step_to(t0, t1):
             try:
-                slave.doStep(currentCommunicationPoint=t, communicationStepSize=t_next - t)
+                slave.doStep(currentCommunicationPoint=t0, communicationStepSize=t1 - t0)
             except Exception as e:
-                raise ManeuverError(f"fmi2DoStep failed at t={t:.9g} (h={t_next - t:.9g}): {e}") \
+                raise ManeuverError(f"fmi2DoStep failed at t={t0:.9g} (h={t1 - t0:.9g}): {e}") \
                     from None
-            t = t_next
-            row = record(t)
-        else:
-            logic.command_deg(nsteps, t, row[i_yaw])  # the last point, for completeness
+
+        def retry(t1):  # the watched step again, from its state, to t1: its row replaces the last
+            slave.setFMUstate(snap)
+            step_to(tk, t1)
+            times.pop()
+            rows.pop()
+            return record(t1)
+
+        row = record(0.0)
+        observe = getattr(logic, "observe", None)  # a logic that reads every output
+        watch = getattr(logic, "watch", None)  # a logic with events to locate (ZigzagLogic)
+        cs = md.coSimulation
+        locate = watch is not None and cs.canGetAndSetFMUstate and \
+            cs.canHandleVariableCommunicationStepSize
+        names = [v.name for v in outs]
+        tk, k, events, snap = 0.0, 0, 0, None
+        try:
+            while k < nsteps:  # as tools/master/sim.c, call for call
+                if observe is not None:
+                    observe(tk, row, names)
+                cmd = logic.command_deg(len(rows) - 1, tk, row[i_yaw])
+                if logic.done:
+                    break
+                if cmd is not None:  # None: the rudder order is left as it is
+                    slave.setReal([vr_cmd], [cmd * DEG2RAD])
+                t_next = stop_time if k + 1 == nsteps else (k + 1) * step
+                watched, g0 = False, 0.0
+                if locate and events < logic.max_events and watch():
+                    g0 = logic.event(None)
+                    watched = g0 < 0.0
+                    if watched:
+                        if snap is not None:
+                            slave.freeFMUstate(snap)
+                            snap = None
+                        snap = slave.getFMUstate()
+                step_to(tk, t_next)
+                row = record(t_next)
+                g1 = logic.event(row[i_yaw]) if watched else 0.0
+                if not (watched and g1 > logic.EVENT_TOL):
+                    tk, k = t_next, k + 1
+                    continue
+                # the checking heading is in (tk, t_next]: regula falsi (Illinois)
+                a, ga, b, gb, fb = tk, g0, t_next, g1, g1  # fb: event(b); ga, gb halved
+                at_b, side = True, 0
+                for _ in range(60):
+                    if not fb > logic.EVENT_TOL or not b - a > 1e-12 * max(1.0, abs(b)):
+                        break
+                    t = b - gb * (b - a) / (gb - ga)
+                    if not (a < t < b):
+                        t = 0.5 * (a + b)
+                    row = retry(t)
+                    g = logic.event(row[i_yaw])
+                    if g >= 0.0:
+                        b, gb, fb, at_b = t, g, g, True
+                        if side == 1:
+                            ga *= 0.5
+                        side = 1
+                    else:
+                        a, ga, at_b = t, g, False
+                        if side == -1:
+                            gb *= 0.5
+                        side = -1
+                if not at_b:  # the last try fell short: back to the end past the heading
+                    row = retry(b)
+                events += 1
+                tk = b
+                if b == t_next:
+                    k += 1
+            else:
+                logic.command_deg(len(rows) - 1, tk, row[i_yaw])  # the last point, for completeness
+        finally:
+            if snap is not None:
+                slave.freeFMUstate(snap)
+        for r in getattr(logic, "reversals", ()):
+            if r.get("past", 0.0) > logic.LATE:
+                print(f"foilcat-analysis zigzag: reversal at t={r['applied_time']:.9g} s, "
+                      f"{r['past']:.3g} deg past the checking heading: the crossing was not "
+                      "located (the heading changed faster than the communication step allows "
+                      "for; a shorter step)", file=sys.stderr)
         slave.terminate()
     finally:
         if slave is not None and getattr(slave, "component", None) is not None:

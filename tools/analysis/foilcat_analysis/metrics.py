@@ -281,6 +281,16 @@ class _Heading:
         self.raw, self.unwrapped = yaw, u
         return u
 
+    def peek_deg(self, yaw):
+        """psi_r at a yaw sample that would follow the last one pushed,
+        without taking it (the arithmetic of push and relative_deg)."""
+        raw, unwrapped = self.raw, self.unwrapped
+        try:
+            u = self.push(yaw)
+        finally:
+            self.raw, self.unwrapped = raw, unwrapped
+        return (u - self.psi0) * RAD2DEG
+
     def relative_deg(self, yaw):
         u = self.push(yaw)
         if self.psi0 is None and math.isfinite(u):
@@ -325,8 +335,20 @@ class ZigzagLogic:
 
     `reversals`: one dict per reversal with the interpolated crossing time
     (`time`), the communication point where the new command was applied
-    (`k`, `applied_time`), the level crossed (`level`, deg) and the rudder
-    command from then on (`command`, deg)."""
+    (`k`, `applied_time`), the level crossed (`level`, deg), the rudder
+    command from then on (`command`, deg) and how far past the level the
+    heading was there (`past`, deg).
+
+    `watch` and `event` locate the crossings as the C master does
+    (tools/master/maneuver.c, sim.h): the driver takes the FMU's state before
+    a step that watch says may reach the checking heading, and when the step
+    ends past it (event > EVENT_TOL), steps again from that state to the
+    point where 0 <= event <= EVENT_TOL; the reversal then happens there, at
+    a point of its own off the communication grid."""
+
+    EVENT_TOL = 1e-6  # deg
+    LATE = 1e-3       # deg: a reversal further past the checking heading is reported
+    max_events = 4
 
     def __init__(self, rudder_deg, heading_deg, execute_time, n_reversals=4):
         self.rudder = abs(float(rudder_deg))
@@ -340,7 +362,21 @@ class ZigzagLogic:
         self.command = 0.0
         self.reversals = []
         self.prev = None          # (t, psi_r) of the previous point
+        self.step = 0.0           # the change of psi_r over the last step, deg
         self.done = False
+
+    def event(self, yaw):
+        """sign psi_r - heading (deg) at a yaw sample that would follow the
+        last point seen, or at that point itself (yaw None)."""
+        psi = self.prev[1] if yaw is None else self.heading.peek_deg(yaw)
+        return self.sign * psi - self.heading_deg
+
+    def watch(self):
+        """The next step may reach the checking heading: the heading is
+        within three times its last step's change, and 0.1 deg, of it."""
+        if self.execute_k is None or len(self.reversals) >= self.n_reversals:
+            return False
+        return self.event(None) + 3.0 * abs(self.step) + 0.1 >= 0.0
 
     def command_deg(self, k, t, yaw):
         if self.execute_k is None:
@@ -366,10 +402,12 @@ class ZigzagLogic:
                 tc = t
             else:
                 tc = tp + (level - pp) / (psi - pp) * (t - tp)
+            past = self.sign * psi - self.heading_deg
             self.sign = -self.sign
             self.command = self.sign * self.rudder
             self.reversals.append(dict(time=float(tc), k=k, applied_time=float(t),
-                                       level=level, command=self.command))
+                                       level=level, command=self.command, past=past))
+        self.step = psi - pp
         self.prev = (t, psi)
         return self.command
 
