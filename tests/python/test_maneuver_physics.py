@@ -146,6 +146,18 @@ def test_zigzag_independent_of_the_step(master_path, fmu_path):
         assert coarse[key] == pytest.approx(fine[key], abs=0.005), key
 
 
+def test_zigzag_small_heading_long_step_located(master_path, fmu_path):
+    """A 35/1 zigzag at a 0.2 s step: early in the turn the heading grows as
+    t^3, the second step's change seven times the first, and the watch still
+    sees every crossing coming (no reversal reported late)."""
+    r = subprocess.run([master_path, "zigzag", "--rudder", "35", "--heading", "1", "--speed",
+                        "7.717", "--step", "0.2", "--fmu", fmu_path, "--json"],
+                       capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stderr
+    assert "not located" not in r.stderr, r.stderr
+    assert json.loads(r.stdout)["first_overshoot"] > 0
+
+
 def test_zigzag_without_fmu_states_says_so(master_path, fmu_path, tmp_path):
     """An FMU that cannot get and set its state gets its reversals at the
     next communication point, and both drivers say how far past the checking
@@ -165,6 +177,7 @@ def test_zigzag_without_fmu_states_says_so(master_path, fmu_path, tmp_path):
     late = [line for line in r.stderr.splitlines() if "the crossing was not located" in line]
     assert len(late) == 4, r.stderr
     assert "reversal 1 at t=" in late[0] and "deg past the checking heading" in late[0]
+    assert "the FMU cannot get and set its state" in late[0], late[0]
     located = run(master_path, fmu_path, "zigzag", "--rudder", "20", "--heading", "20",
                   "--speed", "7.717")
     assert json.loads(r.stdout)["first_overshoot"] > located["first_overshoot"] + 0.3

@@ -78,9 +78,6 @@ int fcm_zigzag_prepare(fcm_context *ctx, char *err, size_t errlen)
     return fcm_maneuver_prepare(ctx, 1, err, errlen);
 }
 
-/* The master's rudder logic, one call per communication point. psi_r is
- * followed sample by sample with the same arithmetic as the analysis
- * (fcm_unwrap_next, fcm_relative_deg), so both see the same reversals. */
 /* A zigzag's rudder is reversed where the heading is at most this far past
  * the checking heading, deg (the runner locates the crossing, sim.h); a
  * reversal more than FCM_ZIGZAG_LATE past it is reported on stderr (the
@@ -89,8 +86,12 @@ int fcm_zigzag_prepare(fcm_context *ctx, char *err, size_t errlen)
 #define FCM_ZIGZAG_EVENT_TOL 1e-6
 #define FCM_ZIGZAG_LATE 1e-3
 
+/* The master's rudder logic, one call per communication point. psi_r is
+ * followed sample by sample with the same arithmetic as the analysis
+ * (fcm_unwrap_next, fcm_relative_deg), so both see the same reversals. */
 typedef struct {
     fcm_maneuver_args m;
+    int can_locate;     /* the FMU can get and set its state and vary its step */
     double t_exec_tol;  /* "at or after t_e" up to rounding of the time grid */
     double rudder_rad;
     const double *yaw;  /* attitude.yaw column */
@@ -100,7 +101,9 @@ typedef struct {
     size_t i_exec;
     double unwrapped_exec;
     double psi_r_prev;
-    double psi_r_step;  /* the change of psi_r over the last step, deg */
+    double t_prev;      /* s, the last point's time */
+    double rate, rate_prev; /* psi_r's rate over the last two intervals, deg/s */
+    double step;        /* s, the communication grid's step */
     int sense;          /* zigzag: +1 heading for +HEADING, -1 for -HEADING */
     size_t reversals;
     double command;     /* rad */
@@ -130,6 +133,7 @@ static int fcm_maneuver_at_point(void *user, const fcm_series *s, double *values
             st->i_exec = row;
             st->unwrapped_exec = st->unwrapped;
             st->psi_r_prev = 0.0;
+            st->t_prev = t;
             st->command = st->rudder_rad;
         }
         values[0] = st->command;
@@ -147,14 +151,19 @@ static int fcm_maneuver_at_point(void *user, const fcm_series *s, double *values
         if (past > FCM_ZIGZAG_LATE)
             fprintf(stderr,
                     "foilcat zigzag: reversal %zu at t=%.9g s, %.3g deg past the checking heading: "
-                    "the crossing was not located (the heading changed faster than the "
-                    "communication step allows for; a shorter --step)\n",
-                    st->reversals + 1, t, past);
+                    "the crossing was not located (%s)\n",
+                    st->reversals + 1, t, past,
+                    st->can_locate ? "the heading changed faster than the communication step "
+                                     "allows for; a shorter --step"
+                                   : "the FMU cannot get and set its state or vary its "
+                                     "communication step");
         st->command = -st->command;
         st->sense = -st->sense;
         st->reversals++;
     }
-    st->psi_r_step = psi_r - st->psi_r_prev;
+    st->rate_prev = st->rate;
+    st->rate = t > st->t_prev ? (psi_r - st->psi_r_prev) / (t - st->t_prev) : st->rate;
+    st->t_prev = t;
     st->psi_r_prev = psi_r;
     values[0] = st->command;
     return 0;
@@ -173,12 +182,18 @@ static double fcm_zigzag_event(void *user, const fcm_series *s)
 }
 
 /* The next step may reach the checking heading: the heading is within three
- * times its last step's change, and 0.1 deg, of it. */
+ * steps, and 0.1 deg, of it at its last rate, grown as much again as it grew
+ * over the last interval (early in the turn the heading grows as t^3). The
+ * first step from the execute is watched: the rudder order changes there, so
+ * the solver restarts anyway. */
 static int fcm_zigzag_watch(void *user, const fcm_series *s)
 {
     const fcm_maneuver_state *st = user;
     if (!st->executed || st->reversals >= 4) return 0;
-    return fcm_zigzag_event(user, s) + 3.0 * fabs(st->psi_r_step) + 0.1 >= 0.0;
+    double r = fabs(st->rate), rp = fabs(st->rate_prev);
+    if (r == 0.0 && rp == 0.0) return 1; /* at the execute, from rest */
+    double next = r > rp ? (rp > 0.0 ? r * (r / rp) : INFINITY) : r;
+    return fcm_zigzag_event(user, s) + 3.0 * next * st->step + 0.1 >= 0.0;
 }
 
 static int fcm_maneuver_run(fcm_context *ctx, fcm_report *rep, int zigzag, char *err,
@@ -189,6 +204,8 @@ static int fcm_maneuver_run(fcm_context *ctx, fcm_report *rep, int zigzag, char 
     if (fcm_maneuver_read(ctx, zigzag, &st.m, err, errlen) != 0) return -1;
     if (fcm_froude_speed(ctx, err, errlen) != 0) return -1;
     st.t_exec_tol = 1e-6 * ctx->step;
+    st.can_locate = ctx->fmu->can_get_set_state && ctx->fmu->can_variable_step;
+    st.step = ctx->step;
     st.rudder_rad = st.m.rudder_deg * FCM_DEG;
     /* 90 deg times the rounded rad-per-degree can exceed the FMU's max pi/2 */
     if (st.rudder_rad > 1.5707963267948966) st.rudder_rad = 1.5707963267948966;

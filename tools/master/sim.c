@@ -511,11 +511,13 @@ int fcm_run(const fcm_fmu *fmu, const fcm_run_config *cfg, fcm_series *out, char
          * keeping the bracket [a, b] with event(a) < 0 <= event(b) = fb;
          * ga and gb are the values the Illinois variant halves */
         double a = tk, ga = g0, b = tk1, gb = g1, fb = g1;
+        const double eps = 1e-9 * fmax(1.0, fabs(tk1)); /* no try closer to an end */
         int at_b = 1, side = 0;
         for (int it = 0; it < 60 && fb > ctl->event_tol; it++) {
-            if (!(b - a > 1e-12 * fmax(1.0, fabs(b)))) break;
+            if (!(b - a > 2.0 * eps)) break;
             double t = b - gb * (b - a) / (gb - ga);
             if (!(t > a && t < b)) t = 0.5 * (a + b);
+            t = fmin(fmax(t, a + eps), b - eps);
             FCM_CHECK(f->SetFMUstate(c, snap), "fmi2SetFMUstate", tk);
             if (fcm_step(f, c, tk, t, &log, err, errlen) != 0) goto free_instance;
             s.n_rows--;

@@ -75,9 +75,11 @@ typedef struct {
      * negative to zero or more: a rudder reversal at its checking heading,
      * for one. watch, called after at_point, says whether the next step may
      * reach the event; the runner then takes an FMU state before that step.
-     * When the step ends with event() >= 0, the runner takes it again from
-     * that state, to the time where 0 <= event() <= event_tol (regula falsi,
-     * Illinois variant, on the step's interval), records that point and calls
+     * When the step ends with event() > event_tol, the runner takes it again
+     * from that state, to the time where 0 <= event() <= event_tol (regula
+     * falsi, Illinois variant, on the step's interval; no try within 1e-9 of
+     * the time, relative, from either end, so that no step is too short for
+     * the FMU's solver), records that point and calls
      * at_point there: the event gets a row of its own, off the grid, and the
      * run goes on to the next grid point. watch and event see the row being
      * tried as the last one, before at_point has seen it; at_point sees only

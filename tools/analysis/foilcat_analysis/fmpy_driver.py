@@ -168,6 +168,8 @@ def simulate(logic, fmu=None, speed=5.0, stop_time=None, step=STEP, foils=None, 
         row = record(0.0)
         observe = getattr(logic, "observe", None)  # a logic that reads every output
         watch = getattr(logic, "watch", None)  # a logic with events to locate (ZigzagLogic)
+        if watch is not None:
+            logic.grid_step = step
         cs = md.coSimulation
         locate = watch is not None and cs.canGetAndSetFMUstate and \
             cs.canHandleVariableCommunicationStepSize
@@ -200,13 +202,15 @@ def simulate(logic, fmu=None, speed=5.0, stop_time=None, step=STEP, foils=None, 
                     continue
                 # the checking heading is in (tk, t_next]: regula falsi (Illinois)
                 a, ga, b, gb, fb = tk, g0, t_next, g1, g1  # fb: event(b); ga, gb halved
+                eps = 1e-9 * max(1.0, abs(t_next))  # no try closer to an end
                 at_b, side = True, 0
                 for _ in range(60):
-                    if not fb > logic.EVENT_TOL or not b - a > 1e-12 * max(1.0, abs(b)):
+                    if not fb > logic.EVENT_TOL or not b - a > 2.0 * eps:
                         break
                     t = b - gb * (b - a) / (gb - ga)
                     if not (a < t < b):
                         t = 0.5 * (a + b)
+                    t = min(max(t, a + eps), b - eps)
                     row = retry(t)
                     g = logic.event(row[i_yaw])
                     if g >= 0.0:
@@ -232,10 +236,12 @@ def simulate(logic, fmu=None, speed=5.0, stop_time=None, step=STEP, foils=None, 
                 slave.freeFMUstate(snap)
         for r in getattr(logic, "reversals", ()):
             if r.get("past", 0.0) > logic.LATE:
+                why = ("the heading changed faster than the communication step allows for; a "
+                       "shorter step") if locate else \
+                    "the FMU cannot get and set its state or vary its communication step"
                 print(f"foilcat-analysis zigzag: reversal at t={r['applied_time']:.9g} s, "
                       f"{r['past']:.3g} deg past the checking heading: the crossing was not "
-                      "located (the heading changed faster than the communication step allows "
-                      "for; a shorter step)", file=sys.stderr)
+                      f"located ({why})", file=sys.stderr)
         slave.terminate()
     finally:
         if slave is not None and getattr(slave, "component", None) is not None:

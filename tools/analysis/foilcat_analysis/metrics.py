@@ -362,7 +362,8 @@ class ZigzagLogic:
         self.command = 0.0
         self.reversals = []
         self.prev = None          # (t, psi_r) of the previous point
-        self.step = 0.0           # the change of psi_r over the last step, deg
+        self.rate = self.rate_prev = 0.0  # psi_r's rate over the last two intervals, deg/s
+        self.grid_step = STEP     # s, the communication grid's step (the driver sets it)
         self.done = False
 
     def event(self, yaw):
@@ -373,10 +374,17 @@ class ZigzagLogic:
 
     def watch(self):
         """The next step may reach the checking heading: the heading is
-        within three times its last step's change, and 0.1 deg, of it."""
+        within three steps, and 0.1 deg, of it at its last rate, grown as
+        much again as it grew over the last interval (early in the turn the
+        heading grows as t^3). The first step from the execute is watched: the
+        rudder order changes there, so the solver restarts anyway."""
         if self.execute_k is None or len(self.reversals) >= self.n_reversals:
             return False
-        return self.event(None) + 3.0 * abs(self.step) + 0.1 >= 0.0
+        r, rp = abs(self.rate), abs(self.rate_prev)
+        if r == 0.0 and rp == 0.0:  # at the execute, from rest
+            return True
+        nxt = (r * (r / rp) if rp > 0.0 else math.inf) if r > rp else r
+        return self.event(None) + 3.0 * nxt * self.grid_step + 0.1 >= 0.0
 
     def command_deg(self, k, t, yaw):
         if self.execute_k is None:
@@ -407,7 +415,8 @@ class ZigzagLogic:
             self.command = self.sign * self.rudder
             self.reversals.append(dict(time=float(tc), k=k, applied_time=float(t),
                                        level=level, command=self.command, past=past))
-        self.step = psi - pp
+        self.rate_prev = self.rate
+        self.rate = (psi - pp) / (t - tp) if t > tp else self.rate
         self.prev = (t, psi)
         return self.command
 
