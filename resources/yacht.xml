@@ -301,7 +301,7 @@
   <!-- The wing sail (H 33-38): its force at the centre of effort, from lift
        and drag of its angle of attack. estimate (docs/data.md, not confirmed): AC45 wing of
        85 m2 and 21.5 m, so AR = 21.5^2 / 85 = 5.4; a thin-aerofoil slope, stall
-       at 24 deg (C_L peaks at 1.72 at 22 deg; a flapped wing: C_L max 1.8-2.0), C_D0 0.03
+       at 24 deg (C_L peaks at 1.73 at 22 deg; a flapped wing: C_L max 1.8-2.0), C_D0 0.03
        (0.02-0.05); centre of effort at the mast, 10 m above the waterline
        (0.42 of the span above a foot at 1 m). -->
   <sail>

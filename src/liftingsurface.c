@@ -22,7 +22,7 @@ double fc_LiftCoefficient(const fc_Section *s, double AR, double alpha)
 {
     double w = stalled(s, alpha), sa = sin(alpha);
     double attached = fc_LiftSlope(s, AR) * alpha;
-    double plate = 2.0 * sa * fabs(sa) * cos(alpha);
+    double plate = 2.0 * sa * cos(alpha); /* C_N cos alpha, C_N = 2 sin alpha normal to the plate */
     return (1.0 - w) * attached + w * plate;
 }
 

@@ -27,11 +27,13 @@ typedef struct {
  * a0 / (sqrt(1 + (a0 / (pi AR))^2) + a0 / (pi AR)) below [1/rad]. */
 double fc_LiftSlope(const fc_Section *s, double aspectRatio);
 
-/* C_L(alpha): a alpha before the stall, the flat plate 2 sin^2(alpha) cos(alpha)
- * after it, blended smoothly over about +-1.3 deg around the stall angle. */
+/* C_L(alpha): a alpha before the stall, the flat plate 2 sin(alpha) cos(alpha)
+ * after it, blended smoothly over about +-1.3 deg around the stall angle. A
+ * stalled plate's force is the pressure's, normal to it, C_N = 2 sin(alpha):
+ * its lift is C_N cos(alpha), its drag C_N sin(alpha) (fc_DragCoefficient). */
 double fc_LiftCoefficient(const fc_Section *s, double aspectRatio, double alpha);
 
-/* C_D(alpha) = C_D0 + C_L^2 / (pi e AR) attached; + 2 sin^2(alpha) stalled. */
+/* C_D(alpha) = C_D0 + C_L^2 / (pi e AR) attached; C_D0 + 2 sin^2(alpha) stalled. */
 double fc_DragCoefficient(const fc_Section *s, double aspectRatio, double alpha);
 
 /* Free-surface factor on C_L at submergence h of a chord c at speed U (H 27-28):

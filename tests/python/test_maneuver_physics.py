@@ -42,10 +42,18 @@ def run(master, fmu, *args, out=None):
     return json.loads(r.stdout)
 
 
+# The solver's largest step of the comparisons below: at the default 0.05 s the
+# tactical diameter of the 35 deg turn at Fn 0.3 is 2.4e-4 short of its converged
+# value (the reference results give it a tolerance of its own), beyond the 1e-4
+# these checks of the physics allow; at 0.02 s it is converged (docs/benchmark.md).
+MAX_STEP = 0.02
+
+
 @pytest.fixture(scope="module")
 def turn_03(master_path, fmu_path, tmp_path_factory):
     out = tmp_path_factory.mktemp("turn") / "tc.csv"
-    return run(master_path, fmu_path, "turning-circle", "--froude", "0.3", out=out), out
+    return run(master_path, fmu_path, "turning-circle", "--froude", "0.3",
+               "--set", f"solver.maxStep={MAX_STEP}", out=out), out
 
 
 def test_half_size_hull(master_path, fmu_path, turn_03, tmp_path):
@@ -57,7 +65,7 @@ def test_half_size_hull(master_path, fmu_path, turn_03, tmp_path):
     t = math.sqrt(s)
     half = run(master_path, fmu_path, "turning-circle", "--froude", "0.3",
                "--set", f"config={half_config}", "--step", repr(0.05 * t),
-               "--approach", repr(20.0 * t), "--set", f"solver.maxStep={0.05 * t!r}")
+               "--approach", repr(20.0 * t), "--set", f"solver.maxStep={MAX_STEP * t!r}")
     assert half["length"] == pytest.approx(s * full["length"], rel=1e-15)
     assert half["froude_number"] == pytest.approx(0.3, rel=1e-6)
     for key in ("advance", "transfer", "tactical_diameter", "steady_diameter",
@@ -73,7 +81,8 @@ def test_half_size_hull(master_path, fmu_path, turn_03, tmp_path):
 
 def test_port_and_starboard_turns_mirror(master_path, fmu_path, turn_03):
     port, _ = turn_03
-    stbd = run(master_path, fmu_path, "turning-circle", "--froude", "0.3", "--rudder", "-35")
+    stbd = run(master_path, fmu_path, "turning-circle", "--froude", "0.3", "--rudder", "-35",
+               "--set", f"solver.maxStep={MAX_STEP}")
     for key in ("advance", "transfer", "tactical_diameter", "steady_diameter", "speed_loss",
                 "initial_turning_time"):
         assert stbd[key] == pytest.approx(port[key], rel=1e-4), key

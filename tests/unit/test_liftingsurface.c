@@ -41,9 +41,13 @@ int main(void)
     CHECK_TRUE(&c, fc_LiftCoefficient(&naca, AR, 20 * DEG) < 0.8 * best, "lift falls after the stall");
     CHECK_NEAR(&c, fc_LiftCoefficient(&naca, AR, -12 * DEG), -fc_LiftCoefficient(&naca, AR, 12 * DEG), 1e-15,
                "C_L odd");
-    double s60 = sin(60 * DEG);
-    CHECK_NEAR(&c, fc_LiftCoefficient(&naca, AR, 60 * DEG), 2 * s60 * s60 * cos(60 * DEG), 1e-6,
-               "flat plate 2 sin^2 cos at 60 deg");
+    /* deep in the stall a plate's force is the pressure's, normal to it: lift and
+     * drag (less the skin friction C_D0) in the ratio cos alpha : sin alpha */
+    const double deep[3] = {30 * DEG, 45 * DEG, 60 * DEG};
+    for (int i = 0; i < 3; i++) {
+        double cl = fc_LiftCoefficient(&naca, AR, deep[i]), cdp = fc_DragCoefficient(&naca, AR, deep[i]) - 0.0065;
+        CHECK_NEAR(&c, atan2(cdp, cl), deep[i], 1e-6, "stalled: the force normal to the chord");
+    }
     CHECK_NEAR(&c, fc_DragCoefficient(&naca, AR, 90 * DEG), 0.0065 + 2.0, 1e-6, "flat plate C_D 2 at 90 deg");
 
     /* free surface (H 27-28): f_inf = (1 + 16 r^2) / (2 + 16 r^2), r = h/c */
