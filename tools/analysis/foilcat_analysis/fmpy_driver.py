@@ -176,7 +176,9 @@ def simulate(logic, fmu=None, speed=5.0, stop_time=None, step=STEP, foils=None, 
         names = [v.name for v in outs]
         tk, k, events, snap = 0.0, 0, 0, None
         try:
-            while k < nsteps:  # as tools/master/sim.c, call for call
+            # as tools/master/sim.c's loop, with the same arithmetic and the same FMI
+            # calls, but for the FMU state: a new one each time here, there one overwritten
+            while k < nsteps:
                 if observe is not None:
                     observe(tk, row, names)
                 cmd = logic.command_deg(len(rows) - 1, tk, row[i_yaw])
