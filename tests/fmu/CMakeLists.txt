@@ -324,6 +324,14 @@ fc_cli_test(run_any_fmu
   --json-range inputs:1:1 --json-range rows:4:4 --json-range outputs:1:1 --json-range time_final:2:2
   --json-finite wall_time --csv ${CMAKE_CURRENT_BINARY_DIR}/lag.csv:41
   -- ${FOILCAT} run --fmu ${FC_LAG_FMU} --inputs ${FC_INPUTS}/lag-steps.csv --out ${CMAKE_CURRENT_BINARY_DIR}/lag.csv --json)
+# the runner's event location (tools/master/sim.c) on Lag.fmu, against the
+# closed form (test_runner_events.c)
+add_executable(test_runner_events test_runner_events.c ${PROJECT_SOURCE_DIR}/tools/master/sim.c
+               ${PROJECT_SOURCE_DIR}/tools/master/outfile.c)
+target_include_directories(test_runner_events PRIVATE ${PROJECT_SOURCE_DIR}/tools/master)
+target_link_libraries(test_runner_events PRIVATE fcm_import fc_check foilcat_numbers m)
+add_dependencies(test_runner_events lag_fmu)
+add_test(NAME fmu.test_runner_events COMMAND test_runner_events ${FC_LAG_FMU})
 fc_cli_test(run_any_fmu_misspelled --fail "--set tua=1: unknown variable 'tua' .* did you mean 'tau' or 'u'\\?"
   -- ${FOILCAT} run --fmu ${FC_LAG_FMU} --inputs ${FC_INPUTS}/lag-steps.csv --set tua=1)
 fc_cli_test(version --stdout "^foilcat [0-9]+\\.[0-9]+\\.[0-9]+, an FMI 2\\.0 co-simulation importer"

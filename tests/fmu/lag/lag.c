@@ -2,7 +2,8 @@
  * first-order lag dx/dt = (u - x) / tau, input u, parameter tau, output x,
  * stepped exactly (x += (u - x) (1 - exp(-h / tau)) with u held over the
  * step). The C master runs it (`foilcat run --fmu Lag.fmu`) to show that it
- * is a general importer; the answer is known in closed form. Every instance
+ * is a general importer, and its runner locates events on it
+ * (test_runner_events.c); the answer is known in closed form. Every instance
  * owns its state; no global or static mutable data. */
 #include <math.h>
 #include <stdarg.h>
@@ -148,7 +149,7 @@ fmi2Status fmi2DoStep(fmi2Component c, fmi2Real t, fmi2Real h, fmi2Boolean noSet
     return fmi2OK;
 }
 
-/* No other types, no states, no derivatives: empty calls succeed, others fail. */
+/* No other types, no derivatives: empty calls succeed, others fail. */
 #define LAG_NONE(name, type)                                                                         \
     fmi2Status name(fmi2Component c, const fmi2ValueReference vr[], size_t n, type value[])     \
     {                                                                                            \
@@ -163,9 +164,45 @@ LAG_NONE(fmi2SetInteger, const fmi2Integer)
 LAG_NONE(fmi2SetBoolean, const fmi2Boolean)
 LAG_NONE(fmi2SetString, const fmi2String)
 
-fmi2Status fmi2GetFMUstate(fmi2Component c, fmi2FMUstate *s) { (void)c; (void)s; return fmi2Error; }
-fmi2Status fmi2SetFMUstate(fmi2Component c, fmi2FMUstate s) { (void)c; (void)s; return fmi2Error; }
-fmi2Status fmi2FreeFMUstate(fmi2Component c, fmi2FMUstate *s) { (void)c; (void)s; return fmi2Error; }
+/* An FMU state is a copy of the lag's values, time and phase (not
+ * serializable): what an importer's event location needs
+ * (tests/fmu/test_runner_events.c). */
+typedef struct {
+    double v[VR_COUNT];
+    double time;
+    Phase phase;
+} LagState;
+
+fmi2Status fmi2GetFMUstate(fmi2Component c, fmi2FMUstate *s)
+{
+    Lag *l = c;
+    if (l == NULL || s == NULL) return fmi2Error;
+    LagState *st = *s != NULL ? (LagState *)*s : l->cb.allocateMemory(1, sizeof *st);
+    if (st == NULL) return fmi2Error;
+    memcpy(st->v, l->v, sizeof st->v);
+    st->time = l->time;
+    st->phase = l->phase;
+    *s = st;
+    return fmi2OK;
+}
+fmi2Status fmi2SetFMUstate(fmi2Component c, fmi2FMUstate s)
+{
+    Lag *l = c;
+    const LagState *st = s;
+    if (l == NULL || st == NULL) return fmi2Error;
+    memcpy(l->v, st->v, sizeof l->v);
+    l->time = st->time;
+    l->phase = st->phase;
+    return fmi2OK;
+}
+fmi2Status fmi2FreeFMUstate(fmi2Component c, fmi2FMUstate *s)
+{
+    Lag *l = c;
+    if (l == NULL || s == NULL) return fmi2Error;
+    if (*s != NULL) l->cb.freeMemory(*s);
+    *s = NULL;
+    return fmi2OK;
+}
 fmi2Status fmi2SerializedFMUstateSize(fmi2Component c, fmi2FMUstate s, size_t *n)
 {
     (void)c;

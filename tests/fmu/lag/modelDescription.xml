@@ -2,7 +2,7 @@
 <fmiModelDescription fmiVersion="2.0" modelName="Lag" guid="{5d1c3c62-7a4e-4b0e-9f5e-1a6c2b9d4e01}"
     description="A first-order lag dx/dt = (u - x) / tau, stepped exactly: the tests' own FMU"
     generationTool="foilcat tests" variableNamingConvention="flat" numberOfEventIndicators="0">
-  <CoSimulation modelIdentifier="Lag" canHandleVariableCommunicationStepSize="true"/>
+  <CoSimulation modelIdentifier="Lag" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true"/>
   <DefaultExperiment startTime="0" stopTime="2" stepSize="0.05"/>
   <ModelVariables>
     <ScalarVariable name="u" valueReference="0" description="the input" causality="input" variability="continuous">
