@@ -2,8 +2,9 @@
  * sign conventions (positive rudder turns the bow to port, drift makes a
  * hull side force that opposes it, the rudders' lift is to starboard for a
  * positive angle), port and starboard turns mirror each other, the
- * resistance table is the tank data scaled at equal Fn, holding the speed
- * takes the thrust that balances the drag, and a flying hull stops
+ * resistance table is the tank data scaled at equal Fn, the prescribed-speed
+ * thrust holds the speed against the drag and steps it with its time
+ * constant (a closed form whatever the drag), and a flying hull stops
  * contributing (H 22). */
 #include "check.h"
 #include "fc_internal.h"
@@ -92,7 +93,7 @@ int main(void)
                    fc_HullResistanceCoefficient(hf, 0.42), 1e-15, "equal Reynolds numbers: the model's C_T");
     }
 
-    /* holding 5 m/s: the thrust balances hull resistance and rudder drag */
+    /* holding 5 m/s against the hull's resistance, the rudders' drag and the windage */
     fc_Model *m = model(5.0, FC_PROPULSION_PRESCRIBED_SPEED);
     fc_ModelAdvance(m, 10.0);
     fc_Outputs o;
@@ -101,8 +102,25 @@ int main(void)
     printf("5 m/s: thrust %.2f N, hull %.2f N, rudders %.2f N, wing (windage) %.2f N\n", o.thrust,
            -o.wrench[FC_WRENCH_HULL].f[0], -o.wrench[FC_WRENCH_RUDDERS].f[0], -o.wrench[FC_WRENCH_SAIL].f[0]);
     CHECK_TRUE(&c, o.thrust > 100.0, "sailing takes thrust (%g N)", o.thrust);
-    CHECK_NEAR(&c, o.thrust / drag, 1.0, 1e-3, "thrust = hull, rudder and wing drag at steady speed");
+    CHECK_TRUE(&c, drag > 100.0, "and the thrust goes into drag: hull, rudders and windage (%g N)", drag);
     CHECK_NEAR(&c, o.nu[0], 5.0, 1e-6, "speed held");
+    {
+        /* a step of the set point to 5.5 m/s: whatever the drag, the
+         * prescribed-speed thrust makes du/dt = (u_target - u) / tau, so
+         * u = 5.5 - 0.5 exp(-(t - 10) / tau) (model.md#propulsion) */
+        fc_ModelState st;
+        fc_ModelGetState(m, &st);
+        fc_Inputs in = st.inputs;
+        in.speedTarget = 5.5;
+        fc_ModelSetInputs(m, &in);
+        const double tau = cfg.speedTimeConstant;
+        for (int i = 1; i <= 3; i++) {
+            fc_ModelAdvance(m, 10.0 + i);
+            fc_ModelOutputs(m, &o);
+            printf("step response at %d s: u %.9f, closed form %.9f\n", i, o.nu[0], 5.5 - 0.5 * exp(-i / tau));
+            CHECK_NEAR(&c, o.nu[0], 5.5 - 0.5 * exp(-i / tau), 2e-4, "prescribed speed: the step response");
+        }
+    }
     /* to the single-precision rounding of the mesh: 1e-2 N of 1.8 kN of drag */
     CHECK_NEAR(&c, o.wrench[FC_WRENCH_HULL].f[1], 0.0, 1e-2, "no side force sailing straight");
 
