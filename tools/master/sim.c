@@ -336,6 +336,23 @@ static int fcm_step(const fcm_fmi2 *f, fmi2Component c, double t, double t1, con
     return -1;
 }
 
+/* The watched step again from its FMU state, from t to t1: its row replaces
+ * the series' last one. 0, or -1 with the reason. */
+static int fcm_retry(fcm_recorder *rec, fcm_series *s, fmi2FMUstate snap, double t, double t1,
+                     const fcm_log_env *log, char *err, size_t errlen)
+{
+    const fcm_fmi2 *f = &rec->fmu->fmi;
+    fmi2Status st = f->SetFMUstate(rec->c, snap);
+    if (st > fmi2Warning) {
+        fcm_seterr(err, errlen, "fmi2SetFMUstate returned %s at t=%.9g%s%s", fcm_status_name(st), t,
+                   log->last[0] ? ": " : "", log->last);
+        return -1;
+    }
+    if (fcm_step(f, rec->c, t, t1, log, err, errlen) != 0) return -1;
+    s->n_rows--;
+    return fcm_record(rec, s, t1, err, errlen, log);
+}
+
 int fcm_run(const fcm_fmu *fmu, const fcm_run_config *cfg, fcm_series *out, char *err,
             size_t errlen)
 {
@@ -518,10 +535,7 @@ int fcm_run(const fcm_fmu *fmu, const fcm_run_config *cfg, fcm_series *out, char
             double t = b - gb * (b - a) / (gb - ga);
             if (!(t > a && t < b)) t = 0.5 * (a + b);
             t = fmin(fmax(t, a + eps), b - eps);
-            FCM_CHECK(f->SetFMUstate(c, snap), "fmi2SetFMUstate", tk);
-            if (fcm_step(f, c, tk, t, &log, err, errlen) != 0) goto free_instance;
-            s.n_rows--;
-            if (fcm_record(&rec, &s, t, err, errlen, &log) != 0) goto free_instance;
+            if (fcm_retry(&rec, &s, snap, tk, t, &log, err, errlen) != 0) goto free_instance;
             double g = ctl->event(ctl->user, &s);
             if (g >= 0.0) {
                 b = t, gb = fb = g, at_b = 1;
@@ -533,12 +547,8 @@ int fcm_run(const fcm_fmu *fmu, const fcm_run_config *cfg, fcm_series *out, char
                 side = -1;
             }
         }
-        if (!at_b) { /* the last try fell short: back to the bracket's end past the event */
-            FCM_CHECK(f->SetFMUstate(c, snap), "fmi2SetFMUstate", tk);
-            if (fcm_step(f, c, tk, b, &log, err, errlen) != 0) goto free_instance;
-            s.n_rows--;
-            if (fcm_record(&rec, &s, b, err, errlen, &log) != 0) goto free_instance;
-        }
+        /* the last try fell short: back to the bracket's end past the event */
+        if (!at_b && fcm_retry(&rec, &s, snap, tk, b, &log, err, errlen) != 0) goto free_instance;
         events++;
         tk = b;
         if (b == tk1) k++;
