@@ -188,7 +188,7 @@ def simulate(logic, fmu=None, speed=5.0, stop_time=None, step=STEP, foils=None, 
                     slave.setReal([vr_cmd], [cmd * DEG2RAD])
                 t_next = stop_time if k + 1 == nsteps else (k + 1) * step
                 watched, g0 = False, 0.0
-                if locate and events < logic.max_events and watch():
+                if locate and events < logic.n_reversals and watch():
                     g0 = logic.event(None)
                     watched = g0 < 0.0
                     if watched:

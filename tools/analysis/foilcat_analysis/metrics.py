@@ -348,7 +348,6 @@ class ZigzagLogic:
 
     EVENT_TOL = 1e-6  # deg
     LATE = 1e-3       # deg: a reversal further past the checking heading is reported
-    max_events = 4
 
     def __init__(self, rudder_deg, heading_deg, execute_time, n_reversals=4):
         self.rudder = abs(float(rudder_deg))
